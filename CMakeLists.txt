@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.22)
+project(climbmpc VERSION 0.1.0 DESCRIPTION "NMPC for multi-limbed wall-climbing robots" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CLIMB_NATIVE "Optimise for this CPU (-O3 -march=native)" OFF)
+option(CLIMB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(CLIMB_NATIVE)
+  add_compile_options(-O3 -march=native)
+endif()
+if(CLIMB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Generated code lives here, in the build tree only.
+set(CLIMB_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+
+add_subdirectory(codegen)
+# The hand-written Eigen model: ground truth for the tests, the competitor in benchmarks.
+add_subdirectory(tests/reference)
+add_subdirectory(codegen/bench)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,453 @@
+#include "climbing_model.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "diff.h"
+
+namespace climb::codegen {
+
+namespace {
+
+std::vector<int> inputs(Graph& g, const std::string& array, int n) {
+    std::vector<int> v;
+    for (int i = 0; i < n; ++i) v.push_back(g.input(array + "[" + std::to_string(i) + "]"));
+    return v;
+}
+
+std::string upper(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+}
+
+}  // namespace
+
+ClimbingModel::ClimbingModel(const RobotDescription& robot) : robot_(robot) {
+    nq_ = robot.n_config();
+    nu_ = nq_;
+    nx_ = robot.dynamics == DynamicsModel::ActuatorLag ? 2 * nq_ : nq_;
+    const int nt = ntips();
+    layout_.qh = 0;
+    layout_.sm = layout_.qh + nt + 1;
+    layout_.smf = layout_.sm + nt;
+    layout_.sh = layout_.smf + nt;
+    layout_.su = layout_.sh + nt + 1;
+    layout_.sigma = layout_.su + nu_;
+    layout_.np = layout_.sigma + 1;
+
+    x_ = inputs(g_, "x", nx_);
+    u_ = inputs(g_, "u", nu_);
+    p_ = inputs(g_, "p", layout_.np);
+    lambda_ = inputs(g_, "lambda", nx_);
+    h_ = g_.input("h");
+
+    // The well of one hold at tip position (a0, a1) with steepness a2 = sigma:
+    // (1 - s / (1 + sigma |p - h|^2))^2, summed over the holds by the emitted loop.
+    well_kernel_ = g_.make_kernel("well", 3);
+    const HoldKernel& k = g_.kernel(well_kernel_);
+    const int dx = g_.sub(k.args[0], k.hold_x);
+    const int dy = g_.sub(k.args[1], k.hold_y);
+    const int d2 = g_.add(g_.mul(dx, dx), g_.mul(dy, dy));
+    const int r = g_.sub(g_.one(), g_.div(k.hold_s, g_.add(g_.one(), g_.mul(k.args[2], d2))));
+    g_.set_kernel_value(well_kernel_, g_.mul(r, r));
+
+    build_functions();
+}
+
+ClimbingModel::Vec ClimbingModel::link_points(const Vec& x) {
+    const int n = static_cast<int>(robot_.links.size());
+    Vec angle(n), ex(n), ey(n);
+    const int base_x = x[n], base_y = x[n + 1];
+    for (int i : links_parent_first(robot_)) {
+        const Link& link = robot_.links[i];
+        const bool on_base = link.parent < 0;
+        angle[i] = on_base ? x[i] : g_.add(angle[link.parent], x[i]);
+        const int sx = on_base ? base_x : ex[link.parent];
+        const int sy = on_base ? base_y : ey[link.parent];
+        const int len = g_.constant(link.length);
+        ex[i] = g_.add(sx, g_.mul(len, g_.cos(angle[i])));
+        ey[i] = g_.add(sy, g_.mul(len, g_.sin(angle[i])));
+    }
+    Vec pts{base_x, base_y};
+    for (int i = 0; i < n; ++i) {
+        pts.push_back(ex[i]);
+        pts.push_back(ey[i]);
+    }
+    return pts;
+}
+
+ClimbingModel::Vec ClimbingModel::tips(const Vec& x) {
+    const Vec pts = link_points(x);
+    Vec t;
+    for (const Tip& tip : robot_.tips) {
+        t.push_back(pts[2 * (tip.link + 1)]);
+        t.push_back(pts[2 * (tip.link + 1) + 1]);
+    }
+    return t;
+}
+
+ClimbingModel::Vec ClimbingModel::configuration_speed(const Vec& x, const Vec& u) {
+    if (robot_.dynamics == DynamicsModel::Kinematic) return Vec(u.begin(), u.begin() + nq_);
+    return Vec(x.begin() + nq_, x.begin() + 2 * nq_);
+}
+
+ClimbingModel::Vec ClimbingModel::dynamics(const Vec& x, const Vec& u) {
+    if (robot_.dynamics == DynamicsModel::Kinematic) return u;  // xdot = u
+    Vec f = configuration_speed(x, u);
+    const int inv_tau = g_.constant(1.0 / robot_.tau);
+    for (int i = 0; i < nq_; ++i) f.push_back(g_.mul(inv_tau, g_.sub(u[i], x[nq_ + i])));
+    return f;
+}
+
+ClimbingModel::Vec ClimbingModel::discrete_step(const Vec& x0, const Vec& u, int h) {
+    const Vec f0 = dynamics(x0, u);
+    // With f independent of x (xdot = u) and u held over the step, x + h f is the
+    // exact flow: no Runge-Kutta stages, and A = I exactly.
+    const Vec fx = jacobian(g_, f0, x0);
+    if (std::all_of(fx.begin(), fx.end(), [&](int e) { return e == g_.zero(); })) {
+        Vec x1;
+        for (int i = 0; i < nx_; ++i) x1.push_back(g_.add(x0[i], g_.mul(h, f0[i])));
+        return x1;
+    }
+    const int hs = g_.div(h, g_.constant(robot_.substeps));
+    const int half = g_.mul(g_.constant(0.5), hs);
+    const int sixth = g_.div(hs, g_.constant(6.0));
+    const int two = g_.constant(2.0);
+    auto axpy = [&](const Vec& a, int s, const Vec& b) {
+        Vec r;
+        for (std::size_t i = 0; i < a.size(); ++i) r.push_back(g_.add(a[i], g_.mul(s, b[i])));
+        return r;
+    };
+    Vec x = x0;
+    for (int s = 0; s < robot_.substeps; ++s) {
+        const Vec k1 = dynamics(x, u);
+        const Vec k2 = dynamics(axpy(x, half, k1), u);
+        const Vec k3 = dynamics(axpy(x, half, k2), u);
+        const Vec k4 = dynamics(axpy(x, hs, k3), u);
+        Vec sum;
+        for (int i = 0; i < nx_; ++i)
+            sum.push_back(g_.add(g_.add(k1[i], k4[i]), g_.mul(two, g_.add(k2[i], k3[i]))));
+        x = axpy(x, sixth, sum);
+    }
+    return x;
+}
+
+int ClimbingModel::well(int tip, int px, int py, std::vector<int> derivative) {
+    return g_.hold_sum(well_kernel_, {px, py, p_[layout_.sigma]}, tip, std::move(derivative));
+}
+
+int ClimbingModel::stage_cost(const Vec& x, const Vec& u) {
+    const Vec t = tips(x);
+    const Vec q(x.begin(), x.begin() + nq_);
+    const Vec qdot = configuration_speed(x, u);
+    Vec tip_y;
+    for (int k = 0; k < ntips(); ++k) tip_y.push_back(t[2 * k + 1]);
+    // v_k,y = (d p_k,y / d q) qdot: one forward sweep in the direction qdot.
+    const Vec vy = forward(g_, tip_y, q, qdot);
+
+    int l = g_.zero();
+    for (int k = 0; k < ntips(); ++k) {
+        l = g_.add(l, g_.mul(p_[layout_.sm + k], well(k, t[2 * k], t[2 * k + 1])));
+        l = g_.sub(l, g_.mul(g_.mul(p_[layout_.sh + k], p_[layout_.qh + k]), vy[k]));
+    }
+    const int waist = ntips();
+    l = g_.sub(l, g_.mul(g_.mul(p_[layout_.sh + waist], p_[layout_.qh + waist]), qdot[nq_ - 1]));
+    for (int i = 0; i < nu_; ++i) l = g_.add(l, g_.mul(p_[layout_.su + i], g_.mul(u[i], u[i])));
+    return l;
+}
+
+int ClimbingModel::terminal_cost(const Vec& x) {
+    const Vec t = tips(x);
+    int phi = g_.zero();
+    for (int k = 0; k < ntips(); ++k)
+        phi = g_.add(phi, g_.mul(p_[layout_.smf + k], well(k, t[2 * k], t[2 * k + 1])));
+    return phi;
+}
+
+ClimbingModel::Vec ClimbingModel::tipspace_curvature(const Vec& x, int weight_offset, int n) {
+    const Vec t = tips(x);
+    const Vec J = jacobian(g_, t, x);  // row-major (2 ntips) x nx
+    Vec H(static_cast<std::size_t>(n) * n, g_.zero());
+    const int half = g_.constant(0.5);
+    const int floor = g_.constant(1e-12);
+    for (int k = 0; k < ntips(); ++k) {
+        const int px = t[2 * k], py = t[2 * k + 1];
+        const int a = well(k, px, py, {0, 0}), b = well(k, px, py, {0, 1}), c = well(k, px, py, {1, 1});
+        // PSD projection of [a b; b c] in closed form: eigenvalues m +- r, the
+        // projector on the larger one E1 = (H - l2 I) / (2r); P = l1+ E1 + l2+ (I - E1).
+        // Flooring r costs an absolute error below 1e-12 where the eigenvalues meet.
+        const int m = g_.mul(half, g_.add(a, c));
+        const int d = g_.mul(half, g_.sub(a, c));
+        const int r = g_.max(g_.sqrt(g_.add(g_.mul(d, d), g_.mul(b, b))), floor);
+        const int l1 = g_.max(g_.add(m, r), g_.zero());
+        const int l2 = g_.max(g_.sub(m, r), g_.zero());
+        const int inv2r = g_.div(half, r);
+        const int e_aa = g_.mul(g_.add(d, r), inv2r);  // E1 = [e_aa e_ab; e_ab 1 - e_aa]
+        const int e_ab = g_.mul(b, inv2r);
+        const int dl = g_.sub(l1, l2);
+        const int P00 = g_.add(l2, g_.mul(dl, e_aa));
+        const int P01 = g_.mul(dl, e_ab);
+        const int P11 = g_.sub(l1, g_.mul(dl, e_aa));
+        const int w = p_[weight_offset + k];
+        const std::size_t row0 = static_cast<std::size_t>(2 * k) * nx_, row1 = row0 + nx_;
+        Vec PJ0, PJ1;  // rows of w P J_k
+        for (int col = 0; col < nx_; ++col) {
+            PJ0.push_back(g_.mul(w, g_.add(g_.mul(P00, J[row0 + col]), g_.mul(P01, J[row1 + col]))));
+            PJ1.push_back(g_.mul(w, g_.add(g_.mul(P01, J[row0 + col]), g_.mul(P11, J[row1 + col]))));
+        }
+        for (int rr = 0; rr < nx_; ++rr)
+            for (int cc = 0; cc <= rr; ++cc) {
+                const int e = g_.add(g_.mul(J[row0 + rr], PJ0[cc]), g_.mul(J[row1 + rr], PJ1[cc]));
+                const std::size_t i = static_cast<std::size_t>(rr) * n + cc;
+                H[i] = g_.add(H[i], e);
+                H[static_cast<std::size_t>(cc) * n + rr] = H[i];
+            }
+    }
+    return H;
+}
+
+std::vector<std::pair<std::string, int>> ClimbingModel::outputs(const std::string& array, const Vec& values) {
+    std::vector<std::pair<std::string, int>> out;
+    for (std::size_t i = 0; i < values.size(); ++i) out.emplace_back(array + "[" + std::to_string(i) + "]", values[i]);
+    return out;
+}
+
+namespace {
+// Row-major r x c -> column-major (the table's convention).
+std::vector<int> column_major(const std::vector<int>& m, int rows, int cols) {
+    std::vector<int> out(m.size());
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) out[r + static_cast<std::size_t>(rows) * c] = m[static_cast<std::size_t>(r) * cols + c];
+    return out;
+}
+std::vector<int> concat(std::vector<int> a, const std::vector<int>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+}  // namespace
+
+void ClimbingModel::add(const std::string& function, const std::string& doc, std::vector<std::string> params,
+                        std::vector<std::pair<std::string, int>> outs) {
+    functions_.push_back({robot_.name + "_" + function, doc, std::move(params), std::move(outs)});
+}
+
+void ClimbingModel::build_functions() {
+    const int nt = ntips();
+    const std::string X = "const double *x", U = "const double *u", P = "const double *p",
+                      HOLDS = "const double *holds", NH = "int n_holds";
+    const Vec z = concat(x_, u_);
+    const int nz = nx_ + nu_;
+
+    const Vec t = tips(x_);
+    add("tips", "limb tip positions, x0 y0 x1 y1 ...", {X, "double *tip_xy"}, outputs("tip_xy", t));
+    add("tips_jac", "tip Jacobian d tips / d x, column-major (2 ntips) x nx", {X, "double *J"},
+        outputs("J", column_major(jacobian(g_, t, x_), 2 * nt, nx_)));
+
+    Vec rows;
+    for (int k = 0; k < nt; ++k) {
+        const Vec row = jacobian(g_, {t[2 * k + 1]}, x_);
+        rows.insert(rows.end(), row.begin(), row.end());
+    }
+    for (int c = 0; c < nx_; ++c) rows.push_back(c == nq_ - 1 ? g_.one() : g_.zero());
+    add("vy_rows", "vertical-speed rows d p_k,y / d x (last: waist y), column-major (ntips+1) x nx",
+        {X, "double *R"}, outputs("R", column_major(rows, nt + 1, nx_)));
+    add("link_points", "waist, then the far end of every link", {X, "double *xy"}, outputs("xy", link_points(x_)));
+
+    const Vec f = dynamics(x_, u_);
+    add("dyn", "continuous dynamics xdot = f(x, u)", {X, U, "double *xdot"}, outputs("xdot", f));
+    auto dyn_jac_out = outputs("xdot", f);
+    for (auto& o : outputs("fx", column_major(jacobian(g_, f, x_), nx_, nx_))) dyn_jac_out.push_back(o);
+    for (auto& o : outputs("fu", column_major(jacobian(g_, f, u_), nx_, nu_))) dyn_jac_out.push_back(o);
+    add("dyn_jac", "f and its Jacobians fx (nx x nx), fu (nx x nu), column-major", {X, U, "double *xdot", "double *fx", "double *fu"},
+        dyn_jac_out);
+
+    const Vec xn = discrete_step(x_, u_, h_);
+    add("step", "discrete step over h, inputs held", {X, U, "double h", "double *x_next"}, outputs("x_next", xn));
+    auto sens = outputs("x_next", xn);
+    for (auto& o : outputs("A", column_major(jacobian(g_, xn, x_), nx_, nx_))) sens.push_back(o);
+    for (auto& o : outputs("B", column_major(jacobian(g_, xn, u_), nx_, nu_))) sens.push_back(o);
+    add("step_sens", "discrete step with forward sensitivities A = dx+/dx, B = dx+/du, column-major",
+        {X, U, "double h", "double *x_next", "double *A", "double *B"}, sens);
+
+    const int l = stage_cost(x_, u_);
+    const Vec gl = gradient(g_, l, z);
+    add("stage_cost", "stage cost l(x, u, p)", {X, U, P, HOLDS, NH, "double *l"}, {{"*l", l}});
+    auto with_grad = outputs("g", gl);
+    with_grad.insert(with_grad.begin(), {"*l", l});
+    add("stage_cost_grad", "stage cost and gradient in z = [x; u]", {X, U, P, HOLDS, NH, "double *l", "double *g"}, with_grad);
+    auto exact = with_grad;
+    for (auto& o : outputs("H", hessian_of_gradient(g_, gl, z))) exact.push_back(o);
+    add("stage_cost_hess", "stage cost, gradient and exact Hessian in z = [x; u]",
+        {X, U, P, HOLDS, NH, "double *l", "double *g", "double *H"}, exact);
+    Vec Ht = tipspace_curvature(x_, layout_.sm, nz);
+    for (int i = 0; i < nu_; ++i) {
+        const std::size_t d = static_cast<std::size_t>(nx_ + i) * (nz + 1);
+        Ht[d] = g_.mul(g_.constant(2.0), p_[layout_.su + i]);
+    }
+    auto tipspace = with_grad;
+    for (auto& o : outputs("H", Ht)) tipspace.push_back(o);
+    add("stage_cost_hess_tipspace", "stage cost, gradient and the convex tip-space Hessian",
+        {X, U, P, HOLDS, NH, "double *l", "double *g", "double *H"}, tipspace);
+
+    const int phi = terminal_cost(x_);
+    const Vec gphi = gradient(g_, phi, x_);
+    add("terminal_cost", "terminal cost Phi(x, p)", {X, P, HOLDS, NH, "double *phi"}, {{"*phi", phi}});
+    auto term = outputs("g", gphi);
+    term.insert(term.begin(), {"*phi", phi});
+    auto term_exact = term;
+    for (auto& o : outputs("H", hessian_of_gradient(g_, gphi, x_))) term_exact.push_back(o);
+    add("terminal_cost_hess", "terminal cost, gradient and exact Hessian in x",
+        {X, P, HOLDS, NH, "double *phi", "double *g", "double *H"}, term_exact);
+    auto term_tip = term;
+    for (auto& o : outputs("H", tipspace_curvature(x_, layout_.smf, nx_))) term_tip.push_back(o);
+    add("terminal_cost_hess_tipspace", "terminal cost, gradient and the convex tip-space Hessian",
+        {X, P, HOLDS, NH, "double *phi", "double *g", "double *H"}, term_tip);
+
+    int H = l;
+    for (int i = 0; i < nx_; ++i) H = g_.add(H, g_.mul(lambda_[i], f[i]));
+    const Vec gH = gradient(g_, H, z);
+    auto ham = outputs("Hx", Vec(gH.begin(), gH.begin() + nx_));
+    for (auto& o : outputs("Hu", Vec(gH.begin() + nx_, gH.end()))) ham.push_back(o);
+    add("hamiltonian_grad", "H_x and H_u of H = l + lambda' f",
+        {X, U, "const double *lambda", P, HOLDS, NH, "double *Hx", "double *Hu"}, ham);
+}
+
+namespace {
+
+std::string fnv1a(const std::string& s) {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (unsigned char c : s) {
+        h ^= c;
+        h *= 1099511628211ULL;
+    }
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+std::string c_string(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+template <class T, class F>
+std::string c_array(const std::vector<T>& v, F f) {
+    std::string s = "{";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + f(v[i]);
+    return s + "}";
+}
+
+std::string bound(double v) {
+    if (v == -HUGE_VAL) return "-INFINITY";
+    if (v == HUGE_VAL) return "INFINITY";
+    return c_literal(v);
+}
+
+}  // namespace
+
+GeneratedRobot generate_robot(const RobotDescription& robot, const std::string& source_text,
+                              const std::string& header_name) {
+    const ClimbingModel model(robot);
+    const std::string N = robot.name, U = upper(robot.name);
+    const ParamLayout& pl = model.params();
+    const int nl = static_cast<int>(robot.links.size());
+    const std::string banner = "/* Generated by climb-codegen from " + robot.source_file +
+                               ". Do not edit: change the robot file and rebuild. */\n";
+
+    std::ostringstream h;
+    h << banner << "#ifndef CLIMB_GENERATED_" << U << "_H\n#define CLIMB_GENERATED_" << U << "_H\n\n"
+      << "#include \"climbmpc/model.h\"\n\n"
+      << "#define " << U << "_NX " << model.nx() << "\n"
+      << "#define " << U << "_NU " << model.nu() << "\n"
+      << "#define " << U << "_NQ " << model.nq() << "\n"
+      << "#define " << U << "_NLINKS " << nl << "\n"
+      << "#define " << U << "_NTIPS " << model.ntips() << "\n"
+      << "#define " << U << "_NP " << pl.np << "\n"
+      << "#define " << U << "_P_QH " << pl.qh << "\n"
+      << "#define " << U << "_P_SM " << pl.sm << "\n"
+      << "#define " << U << "_P_SMF " << pl.smf << "\n"
+      << "#define " << U << "_P_SH " << pl.sh << "\n"
+      << "#define " << U << "_P_SU " << pl.su << "\n"
+      << "#define " << U << "_P_SIGMA " << pl.sigma << "\n\n"
+      << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
+      << "extern const climb_model climb_model_" << N << ";\n\n";
+    for (const CFunction& f : model.functions()) h << c_prototype(f) << ";\n";
+    h << "\n#ifdef __cplusplus\n}\n#endif\n\n#endif\n";
+
+    std::ostringstream c;
+    c << banner << "#include \"" << header_name << "\"\n\n#include <math.h>\n\n";
+    for (const CFunction& f : model.functions()) c << emit_c_function(model.graph(), f);
+
+    std::vector<double> nominal(model.nx(), 0.0), lower(model.nx(), -HUGE_VAL), upper_b(model.nx(), HUGE_VAL);
+    for (int i = 0; i < nl; ++i) {
+        nominal[i] = robot.links[i].nominal;
+        lower[i] = robot.links[i].lower;
+        upper_b[i] = robot.links[i].upper;
+    }
+    nominal[nl] = robot.base_x;
+    nominal[nl + 1] = robot.base_y;
+    std::vector<std::string> link_names, tip_names;
+    std::vector<int> parents, tip_links;
+    std::vector<double> lengths;
+    for (const Link& l : robot.links) {
+        link_names.push_back(l.name);
+        parents.push_back(l.parent);
+        lengths.push_back(l.length);
+    }
+    for (const Tip& t : robot.tips) {
+        tip_names.push_back(t.name);
+        tip_links.push_back(t.link);
+    }
+    auto str = [](const std::string& s) { return c_string(s); };
+    auto num = [](double v) { return c_literal(v); };
+    auto integer = [](int v) { return std::to_string(v); };
+    c << "static const char *const link_names[] = " << c_array(link_names, str) << ";\n"
+      << "static const int link_parent[] = " << c_array(parents, integer) << ";\n"
+      << "static const double link_length[] = " << c_array(lengths, num) << ";\n"
+      << "static const char *const tip_names[] = " << c_array(tip_names, str) << ";\n"
+      << "static const int tip_link[] = " << c_array(tip_links, integer) << ";\n"
+      << "static const double x_nominal[] = " << c_array(nominal, num) << ";\n"
+      << "static const double x_lower[] = " << c_array(lower, bound) << ";\n"
+      << "static const double x_upper[] = " << c_array(upper_b, bound) << ";\n\n";
+
+    c << "const climb_model climb_model_" << N << " = {\n"
+      << "    " << c_string(N) << ", " << c_string(fnv1a(source_text)) << ",\n"
+      << "    " << (robot.dynamics == DynamicsModel::Kinematic ? "CLIMB_DYNAMICS_KINEMATIC" : "CLIMB_DYNAMICS_ACTUATOR_LAG") << ",\n"
+      << "    " << U << "_NX, " << U << "_NU, " << U << "_NQ, " << U << "_NLINKS, " << U << "_NTIPS, " << U << "_NP,\n"
+      << "    " << U << "_P_QH, " << U << "_P_SM, " << U << "_P_SMF, " << U << "_P_SH, " << U << "_P_SU, " << U << "_P_SIGMA,\n"
+      << "    link_names, link_parent, link_length, tip_names, tip_link, x_nominal, x_lower, x_upper,\n";
+    for (std::size_t i = 0; i < model.functions().size(); ++i)
+        c << "    " << model.functions()[i].name << (i + 1 < model.functions().size() ? ",\n" : "\n");
+    c << "};\n";
+    return {c.str(), h.str()};
+}
+
+std::string generate_registry(const std::vector<std::string>& robot_names,
+                              const std::vector<std::string>& header_names) {
+    std::vector<std::size_t> order(robot_names.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return robot_names[a] < robot_names[b]; });
+    std::ostringstream c;
+    c << "/* Generated by climb-codegen: the registry of every robot. Do not edit. */\n";
+    for (std::size_t i : order) c << "#include \"" << header_names[i] << "\"\n";
+    c << "\n#include <stddef.h>\n#include <string.h>\n\nconst climb_model *const climb_models[] = {\n";
+    for (std::size_t i : order) c << "    &climb_model_" << robot_names[i] << ",\n";
+    c << "    NULL\n};\n\n"
+      << "const climb_model *climb_model_find(const char *name) {\n"
+      << "    const climb_model *const *m;\n"
+      << "    for (m = climb_models; *m; ++m)\n"
+      << "        if (strcmp((*m)->name, name) == 0) return *m;\n"
+      << "    return NULL;\n}\n";
+    return c.str();
+}
+
+}  // namespace climb::codegen

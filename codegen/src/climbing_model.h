@@ -1,0 +1,78 @@
+// The climbing model of shared/spec/climbing-nmpc.md sections 2-3, built
+// symbolically from a robot description: limb-tree kinematics, dynamics and its
+// fixed-step discretisation, the potential-field cost, and every derivative the
+// solvers use, each as a CFunction ready for the emitter.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "emit_c.h"
+#include "expr.h"
+#include "robot_description.h"
+
+namespace climb::codegen {
+
+struct ParamLayout {
+    int qh, sm, smf, sh, su, sigma, np;
+};
+
+class ClimbingModel {
+public:
+    explicit ClimbingModel(const RobotDescription& robot);
+
+    const RobotDescription& robot() const { return robot_; }
+    int nx() const { return nx_; }
+    int nu() const { return nu_; }
+    int nq() const { return nq_; }
+    int ntips() const { return static_cast<int>(robot_.tips.size()); }
+    const ParamLayout& params() const { return layout_; }
+    const Graph& graph() const { return g_; }
+
+    // Every function of the model table, named <robot>_<function>.
+    const std::vector<CFunction>& functions() const { return functions_; }
+
+private:
+    using Vec = std::vector<int>;
+
+    // Symbolic building blocks, as functions of symbolic vectors.
+    Vec tips(const Vec& x);
+    Vec link_points(const Vec& x);
+    Vec configuration_speed(const Vec& x, const Vec& u);
+    Vec dynamics(const Vec& x, const Vec& u);
+    Vec discrete_step(const Vec& x, const Vec& u, int h);
+    int well(int tip, int px, int py, std::vector<int> derivative = {});
+    int stage_cost(const Vec& x, const Vec& u);
+    int terminal_cost(const Vec& x);
+    // sum_k weight_k J_k' PSD(H_Wk) J_k over the x block of an n x n matrix
+    Vec tipspace_curvature(const Vec& x, int weight_offset, int n);
+
+    void build_functions();
+    void add(const std::string& function, const std::string& doc, std::vector<std::string> params,
+             std::vector<std::pair<std::string, int>> outputs);
+    static std::vector<std::pair<std::string, int>> outputs(const std::string& array, const Vec& values);
+
+    RobotDescription robot_;
+    int nx_, nu_, nq_;
+    ParamLayout layout_;
+    Graph g_;
+    int well_kernel_;
+    Vec x_, u_, p_, lambda_;
+    int h_;
+    std::vector<CFunction> functions_;
+};
+
+// The generated translation unit and header for one robot. `source_text` is the
+// robot file's content (hashed into the table, so results can name the robot version).
+struct GeneratedRobot {
+    std::string c_file;
+    std::string h_file;
+};
+GeneratedRobot generate_robot(const RobotDescription& robot, const std::string& source_text,
+                              const std::string& header_name);
+
+// climb_models.c: the registry of every robot (names sorted), from their header names.
+std::string generate_registry(const std::vector<std::string>& robot_names,
+                              const std::vector<std::string>& header_names);
+
+}  // namespace climb::codegen

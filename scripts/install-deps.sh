@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs every Debian package climbmpc needs to build, test and run.
+# Safe to run again: it does nothing when everything is already there.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev            # fixed-size linear algebra in the solvers
+  coinor-libipopt-dev      # Ipopt (interior-point NLP backend)
+  libnlopt-cxx-dev         # NLopt (single-shooting backend)
+  libsundials-dev          # CVODE/CVODES (plant and sensitivity integration)
+  libosmesa6-dev           # off-screen OpenGL for climb images
+  libpng-dev               # PNG output
+  libyaml-cpp-dev          # robot, wall and sweep files
+  libcli11-dev             # command lines
+  libfmt-dev               # formatting
+  nlohmann-json3-dev       # meta.json
+  libgtest-dev libgmock-dev  # tests
+  libbenchmark-dev         # benchmark programs
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

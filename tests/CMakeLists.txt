@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(climb_tests
+  test_expr.cpp
+  test_robot_file.cpp
+  test_reference_selfcheck.cpp
+  test_generated_derivatives.cpp
+)
+target_include_directories(climb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(climb_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(climb_tests PRIVATE climb_codegen_core climb_models climb_reference
+                      Eigen3::Eigen GTest::gtest GTest::gtest_main)
+gtest_discover_tests(climb_tests DISCOVERY_TIMEOUT 60)
+
+# The generated C on its own: strict C99 with every warning an error, and not one
+# call to an allocator in the object code.
+string(JOIN "|" generated_sources ${CLIMB_GENERATED_SOURCES})
+add_test(NAME generated_c_is_strict_c99_without_allocation
+  COMMAND ${CMAKE_COMMAND}
+    -DCOMPILER=${CMAKE_C_COMPILER}
+    -DINCLUDE_DIRS=${PROJECT_SOURCE_DIR}/codegen/include|${CLIMB_GENERATED_DIR}
+    -DSOURCES=${generated_sources}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/strict_c
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated_c.cmake)

@@ -1,0 +1,28 @@
+# Compiles each generated C file with -std=c99 -pedantic -Wall -Wextra -Werror and
+# fails if its object code references malloc, calloc, realloc, free or operator new.
+string(REPLACE "|" ";" include_dirs "${INCLUDE_DIRS}")
+string(REPLACE "|" ";" sources "${SOURCES}")
+set(include_flags)
+foreach(dir IN LISTS include_dirs)
+  list(APPEND include_flags -I${dir})
+endforeach()
+file(MAKE_DIRECTORY ${WORK_DIR})
+find_program(NM nm REQUIRED)
+foreach(src IN LISTS sources)
+  get_filename_component(stem ${src} NAME_WE)
+  set(obj ${WORK_DIR}/${stem}.o)
+  execute_process(
+    COMMAND ${COMPILER} -std=c99 -pedantic -Wall -Wextra -Werror -O1 ${include_flags} -c ${src} -o ${obj}
+    RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${src} does not compile as strict C99:\n${err}")
+  endif()
+  execute_process(COMMAND ${NM} -u ${obj} OUTPUT_VARIABLE undefined RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "nm failed on ${obj}")
+  endif()
+  if(undefined MATCHES "(malloc|calloc|realloc|[^a-z_]free|_Znw|_Zna|alloca)")
+    message(FATAL_ERROR "${src} calls an allocator:\n${undefined}")
+  endif()
+  message(STATUS "${stem}: strict C99, no allocator (${undefined})")
+endforeach()

@@ -1,0 +1,9 @@
+# broken: a robot name that is not a C identifier
+name: tiny-robot
+base:
+  name: waist
+  nominal: [0.0, 0.9]
+links:
+  - {name: upper, parent: waist, length: 0.3, limits: [-3.0, 3.0], nominal: 0.5}
+tips:
+  - {name: hand, link: upper}

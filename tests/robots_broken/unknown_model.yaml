@@ -1,0 +1,11 @@
+# broken: a dynamics model that does not exist
+name: tiny
+base:
+  name: waist
+  nominal: [0.0, 0.9]
+dynamics:
+  model: rigid_body
+links:
+  - {name: upper, parent: waist, length: 0.3, limits: [-3.0, 3.0], nominal: 0.5}
+tips:
+  - {name: hand, link: upper}
