@@ -6,7 +6,7 @@ add_executable(climb_tests
   test_robot_file.cpp
   test_reference_selfcheck.cpp
   test_generated_derivatives.cpp
-)
+  test_generated_vs_reference.cpp)
 target_include_directories(climb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(climb_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(climb_tests PRIVATE climb_codegen_core climb_models climb_reference

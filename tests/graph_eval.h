@@ -65,6 +65,8 @@ private:
                     inner[k.hold_x] = h.x;
                     inner[k.hold_y] = h.y;
                     inner[k.hold_s] = h.s;
+                    for (std::size_t a = 0; a < k.intermediates.size(); ++a)
+                        inner[k.intermediates[a]] = eval(k.intermediate_def[a], &inner);
                     v += eval(g_.kernel_expr(red.kernel, n.b), &inner);
                 }
                 break;

@@ -62,6 +62,10 @@ struct Case {
     Masks masks;
 };
 
+void PrintTo(const Case& c, std::ostream* os) {
+    *os << c.model->name << ", " << c.n_holds << " holds, " << (c.masks == Masks::AllLimbs ? "all-limb" : "mixed") << " masks";
+}
+
 std::string case_name(const testing::TestParamInfo<Case>& info) {
     return std::string(info.param.model->name) + "_" + std::to_string(info.param.n_holds) + "holds_" +
            (info.param.masks == Masks::AllLimbs ? "all" : "mixed");

@@ -52,8 +52,11 @@ ClimbingModel::ClimbingModel(const RobotDescription& robot) : robot_(robot) {
     const HoldKernel& k = g_.kernel(well_kernel_);
     const int dx = g_.sub(k.args[0], k.hold_x);
     const int dy = g_.sub(k.args[1], k.hold_y);
-    const int d2 = g_.add(g_.mul(dx, dx), g_.mul(dy, dy));
-    const int r = g_.sub(g_.one(), g_.div(k.hold_s, g_.add(g_.one(), g_.mul(k.args[2], d2))));
+    // The squared distance as a named intermediate: the well is radial, so its
+    // derivatives are the 1-D chain in d2 times derivatives of d2.
+    const int d2 = g_.add_kernel_intermediate(well_kernel_, g_.add(g_.mul(dx, dx), g_.mul(dy, dy)));
+    const HoldKernel& kw = g_.kernel(well_kernel_);
+    const int r = g_.sub(g_.one(), g_.div(kw.hold_s, g_.add(g_.one(), g_.mul(kw.args[2], d2))));
     g_.set_kernel_value(well_kernel_, g_.mul(r, r));
 
     build_functions();
@@ -180,13 +183,14 @@ ClimbingModel::Vec ClimbingModel::tipspace_curvature(const Vec& x, int weight_of
         const int a = well(k, px, py, {0, 0}), b = well(k, px, py, {0, 1}), c = well(k, px, py, {1, 1});
         // PSD projection of [a b; b c] in closed form: eigenvalues m +- r, the
         // projector on the larger one E1 = (H - l2 I) / (2r); P = l1+ E1 + l2+ (I - E1).
-        // Flooring r costs an absolute error below 1e-12 where the eigenvalues meet.
+        // r is floored only as a divisor: where the eigenvalues meet, (l1+ - l2+) E1
+        // is then off by less than r < 1e-12, and exactly zero for a zero matrix.
         const int m = g_.mul(half, g_.add(a, c));
         const int d = g_.mul(half, g_.sub(a, c));
-        const int r = g_.max(g_.sqrt(g_.add(g_.mul(d, d), g_.mul(b, b))), floor);
+        const int r = g_.sqrt(g_.add(g_.mul(d, d), g_.mul(b, b)));
         const int l1 = g_.max(g_.add(m, r), g_.zero());
         const int l2 = g_.max(g_.sub(m, r), g_.zero());
-        const int inv2r = g_.div(half, r);
+        const int inv2r = g_.div(half, g_.max(r, floor));
         const int e_aa = g_.mul(g_.add(d, r), inv2r);  // E1 = [e_aa e_ab; e_ab 1 - e_aa]
         const int e_ab = g_.mul(b, inv2r);
         const int dl = g_.sub(l1, l2);

@@ -145,40 +145,44 @@ private:
             const int red = g_.node(id).a;
             by_kernel[g_.reduction(red).kernel][red].push_back(id);
         }
-        for (const auto& [kernel_id, reductions] : by_kernel) {
-            const HoldKernel& k = g_.kernel(kernel_id);
-            for (const auto& [red, ids] : reductions)
-                for (int id : ids) {
-                    var_[id] = "t" + std::to_string(id);
-                    out_ << "    double " << var_[id] << " = 0.0;\n";
-                }
-            out_ << "    for (int j = 0; j < n_holds; ++j) { /* " << k.name << " */\n"
-                 << "        const double *hold = holds + " << kHoldStride << " * j;\n"
-                 << "        const unsigned mask = (unsigned)hold[3];\n";
-            for (const auto& [red, ids] : reductions) emit_kernel_body(k, red, ids);
-            out_ << "    }\n";
-        }
+        for (const auto& [kernel_id, reductions] : by_kernel) emit_branch_loop(g_.kernel(kernel_id), reductions);
     }
 
-    void emit_kernel_body(const HoldKernel& k, int red, const std::vector<int>& ids) {
-        const HoldReduction& r = g_.reduction(red);
+    // One branch per reduction on its mask bit. (A branch-free form with the
+    // reductions as lanes of an inner loop was measured slower: GCC 12 does not
+    // vectorise it, and it pays for every tip a mask excludes.)
+    void emit_branch_loop(const HoldKernel& k, const std::map<int, std::vector<int>>& reductions) {
+        for (const auto& entry : reductions)
+            for (int id : entry.second) {
+                var_[id] = "t" + std::to_string(id);
+                out_ << "    double " << var_[id] << " = 0.0;\n";
+            }
+        out_ << "    for (int j = 0; j < n_holds; ++j) { /* " << k.name << " */\n"
+             << "        const double *hold = holds + " << kHoldStride << " * j;\n"
+             << "        const unsigned mask = (unsigned)hold[3];\n";
+        for (const auto& [red, ids] : reductions) {
+            const HoldReduction& r = g_.reduction(red);
+            std::vector<std::string> arg_text;
+            for (int a : r.args) arg_text.push_back(term(a));
+            out_ << "        if (mask & " << (1u << r.mask_bit) << "u) {\n";
+            const std::vector<std::string> values =
+                emit_kernel_nodes(k, red, ids, arg_text, "r" + std::to_string(red) + "_");
+            for (std::size_t i = 0; i < ids.size(); ++i)
+                out_ << "            " << var_[ids[i]] << " += " << values[i] << ";\n";
+            out_ << "        }\n";
+        }
+        out_ << "    }\n";
+    }
+
+    // The loop body of one reduction: the kernel nodes its sums need, with the
+    // kernel's arguments read from `arg_text`. Returns the C text of each sum's term.
+    std::vector<std::string> emit_kernel_nodes(const HoldKernel& k, int red, const std::vector<int>& ids,
+                                               const std::vector<std::string>& arg_text, const std::string& prefix) {
         std::map<int, std::string> local;  // kernel node -> C text
-        for (std::size_t i = 0; i < k.args.size(); ++i) local[k.args[i]] = term(r.args[i]);
+        for (std::size_t i = 0; i < k.args.size(); ++i) local[k.args[i]] = arg_text[i];
         local[k.hold_x] = "hold[0]";
         local[k.hold_y] = "hold[1]";
         local[k.hold_s] = "hold[2]";
-
-        std::vector<int> exprs;
-        for (int id : ids) exprs.push_back(g_.kernel_expr(r.kernel, g_.node(id).b));
-        std::set<int> needed;
-        std::vector<int> stack = exprs;
-        while (!stack.empty()) {
-            const int id = stack.back();
-            stack.pop_back();
-            if (!needed.insert(id).second) continue;
-            for (int d : g_.deps(id)) stack.push_back(d);
-        }
-        out_ << "        if (mask & " << (1u << r.mask_bit) << "u) {\n";
         auto text = [&](int id) -> std::string {
             const Node& n = g_.node(id);
             if (n.op == Op::Const) return c_literal(n.value);
@@ -186,18 +190,36 @@ private:
             if (it == local.end()) throw std::logic_error("emit_c: kernel uses a node outside the kernel");
             return it->second;
         };
-        for (int id : needed) {  // std::set: increasing id, a topological order
-            const Node& n = g_.node(id);
-            if (n.op == Op::Const || n.op == Op::Input) continue;
-            if (n.op == Op::HoldSum) throw std::logic_error("emit_c: nested hold sums");
-            const std::string name = "r" + std::to_string(red) + "_" + std::to_string(id);
-            out_ << "            const double " << name << " = "
-                 << expression(n, text(n.a), n.b >= 0 ? text(n.b) : "") << ";\n";
-            local[id] = name;
+        auto emit_nodes = [&](const std::vector<int>& roots) {
+            std::set<int> needed;
+            std::vector<int> stack = roots;
+            while (!stack.empty()) {
+                const int id = stack.back();
+                stack.pop_back();
+                if (local.count(id) || !needed.insert(id).second) continue;
+                for (int d : g_.deps(id)) stack.push_back(d);
+            }
+            for (int id : needed) {  // std::set: increasing id, a topological order
+                const Node& n = g_.node(id);
+                if (n.op == Op::Const || n.op == Op::Input) continue;
+                if (n.op == Op::HoldSum) throw std::logic_error("emit_c: nested hold sums");
+                const std::string name = prefix + std::to_string(id);
+                out_ << "            const double " << name << " = "
+                     << expression(n, text(n.a), n.b >= 0 ? text(n.b) : "") << ";\n";
+                local[id] = name;
+            }
+        };
+        // Intermediates first: every other kernel node may read them.
+        for (std::size_t a = 0; a < k.intermediates.size(); ++a) {
+            emit_nodes({k.intermediate_def[a]});
+            local[k.intermediates[a]] = text(k.intermediate_def[a]);
         }
-        for (std::size_t i = 0; i < ids.size(); ++i)
-            out_ << "            " << var_[ids[i]] << " += " << text(exprs[i]) << ";\n";
-        out_ << "        }\n";
+        std::vector<int> exprs;
+        for (int id : ids) exprs.push_back(g_.kernel_expr(g_.reduction(red).kernel, g_.node(id).b));
+        emit_nodes(exprs);
+        std::vector<std::string> values;
+        for (int e : exprs) values.push_back(text(e));
+        return values;
     }
 };
 

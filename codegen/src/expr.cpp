@@ -102,6 +102,10 @@ int Graph::div(int a, int b) {
     if (is_const(b, -1)) return neg(a);
     if (a == b) return one_;
     if (nodes_[a].op == Op::Neg) return neg(div(nodes_[a].a, b));
+    // a / b as a * (1 / b): derivatives divide by the same denominators again
+    // and again, and one shared reciprocal turns each further division into a
+    // multiplication (the well kernel's Hessian needs one division, not five).
+    if (!is_const(a, 1) && !is_const(b)) return mul(a, div(one_, b));
     Node n{Op::Div, a, b};
     return intern(n);
 }
@@ -158,6 +162,16 @@ int Graph::make_kernel(const std::string& name, int n_args) {
     return static_cast<int>(kernels_.size()) - 1;
 }
 
+int Graph::add_kernel_intermediate(int kernel_id, int def) {
+    HoldKernel& k = kernels_.at(kernel_id);
+    if (!k.expr.empty()) throw std::logic_error("kernel intermediates come before its value: " + k.name);
+    const int z = input("@" + k.name + ".z" + std::to_string(k.intermediates.size()));
+    HoldKernel& kk = kernels_[kernel_id];
+    kk.intermediates.push_back(z);
+    kk.intermediate_def.push_back(def);
+    return z;
+}
+
 void Graph::set_kernel_value(int kernel_id, int expr) {
     HoldKernel& k = kernels_.at(kernel_id);
     if (!k.expr.empty()) throw std::logic_error("kernel value already set: " + k.name);
@@ -191,6 +205,19 @@ int Graph::hold_sum(int kernel_id, const std::vector<int>& args, int mask_bit,
     return intern(n);
 }
 
+// d expr / d wrt through the kernel's intermediates, each of which may itself be
+// defined through earlier ones: the partial with every intermediate held fixed,
+// plus (d expr / d z_a) (d z_a / d wrt) for each z_a.
+int Graph::total_derivative(const HoldKernel& k, int expr, int wrt) {
+    int d = forward(*this, {expr}, {wrt}, {one_})[0];
+    for (std::size_t a = 0; a < k.intermediates.size(); ++a) {
+        const int partial = forward(*this, {expr}, {k.intermediates[a]}, {one_})[0];
+        if (partial == zero_) continue;
+        d = add(d, mul(partial, total_derivative(k, k.intermediate_def[a], wrt)));
+    }
+    return d;
+}
+
 int Graph::multi_index_id(int kernel_id, const std::vector<int>& mi) {
     {
         const HoldKernel& k = kernels_[kernel_id];
@@ -204,8 +231,8 @@ int Graph::multi_index_id(int kernel_id, const std::vector<int>& mi) {
     // is d/d a_j of the multi-index without its last entry.
     std::vector<int> lower(mi.begin(), mi.end() - 1);
     const int below = multi_index_id(kernel_id, lower);
-    const int wrt = kernels_[kernel_id].args[mi.back()];
-    const int expr = forward(*this, {kernels_[kernel_id].expr[below]}, {wrt}, {one_})[0];
+    const HoldKernel kc = kernels_[kernel_id];  // a copy: building nodes may grow kernels_' storage
+    const int expr = total_derivative(kc, kc.expr[below], kc.args[mi.back()]);
     HoldKernel& k = kernels_[kernel_id];
     k.multi_index.push_back(mi);
     k.expr.push_back(expr);

@@ -45,6 +45,14 @@ struct HoldKernel {
     std::string name;
     std::vector<int> args;       // kernel-local input nodes standing for the outer arguments
     int hold_x, hold_y, hold_s;  // kernel-local input nodes for the hold fields
+    // Named intermediates z_a: kernel-local inputs standing for an expression of
+    // the arguments and hold fields (intermediate_def). Derivatives go through
+    // them by the chain rule, d/d a_i = (partial d/d a_i) + sum_a (d/d z_a)(d z_a/d a_i),
+    // so a kernel that depends on its arguments through a scalar (the squared
+    // distance of a radial well) gets its scalar derivative chain once, shared
+    // by every gradient and Hessian entry, instead of once per direction.
+    std::vector<int> intermediates;
+    std::vector<int> intermediate_def;
     // Derivatives of the kernel value by multi-index (sorted argument positions):
     // {} is the value, {0} d/d a0, {0,1} d2/(d a0 d a1), ...; filled lazily.
     std::vector<std::vector<int>> multi_index;
@@ -78,6 +86,8 @@ public:
     int make_kernel(const std::string& name, int n_args);   // returns kernel id
     HoldKernel& kernel(int id) { return kernels_[id]; }
     const HoldKernel& kernel(int id) const { return kernels_[id]; }
+    // A kernel-local input standing for `def` (see HoldKernel::intermediates).
+    int add_kernel_intermediate(int kernel_id, int def);
     void set_kernel_value(int kernel_id, int expr);
     // Sum over holds (with mask bit `mask_bit`) of the kernel's derivative
     // `multi_index` (sorted argument positions; {} = the value) at `args`.
@@ -113,6 +123,7 @@ private:
 
     int intern(Node n);
     int multi_index_id(int kernel_id, const std::vector<int>& mi);
+    int total_derivative(const HoldKernel& k, int expr, int wrt);
 
     std::vector<Node> nodes_;
     std::unordered_map<Key, int, KeyHash> table_;
