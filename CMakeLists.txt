@@ -28,6 +28,7 @@ find_package(CLI11 REQUIRED)
 set(CLIMB_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 
 add_subdirectory(codegen)
+add_subdirectory(solver)
 # The hand-written Eigen model: ground truth for the tests, the competitor in benchmarks.
 add_subdirectory(tests/reference)
 add_subdirectory(codegen/bench)

@@ -6,10 +6,11 @@ add_executable(climb_tests
   test_robot_file.cpp
   test_reference_selfcheck.cpp
   test_generated_derivatives.cpp
-  test_generated_vs_reference.cpp)
+  test_generated_vs_reference.cpp
+  test_riccati.cpp)
 target_include_directories(climb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(climb_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(climb_tests PRIVATE climb_codegen_core climb_models climb_reference
+target_link_libraries(climb_tests PRIVATE climb_codegen_core climb_models climb_reference climb_solver
                       Eigen3::Eigen GTest::gtest GTest::gtest_main)
 gtest_discover_tests(climb_tests DISCOVERY_TIMEOUT 60)
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
+#include <string>
 
 #include "diff.h"
 #include "emit_c.h"
@@ -153,8 +153,8 @@ TEST(Emitter, FusesAllSumsOfAKernelIntoOneLoopOverTheHolds) {
     for (int i = 0; i < 2; ++i) fn.outputs.push_back({"g[" + std::to_string(i) + "]", grad[i]});
     for (int i = 0; i < 4; ++i) fn.outputs.push_back({"H[" + std::to_string(i) + "]", H[i]});
     const std::string c = emit_c_function(f.g, fn);
-    const std::regex loop("for \\(");
-    const std::ptrdiff_t loops = std::distance(std::sregex_iterator(c.begin(), c.end(), loop), std::sregex_iterator());
+    int loops = 0;
+    for (std::size_t at = c.find("for ("); at != std::string::npos; at = c.find("for (", at + 1)) ++loops;
     EXPECT_EQ(loops, 1) << c;
     EXPECT_NE(c.find("mask & 1u"), std::string::npos);
     EXPECT_NE(c.find("mask & 2u"), std::string::npos);

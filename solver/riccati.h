@@ -1,0 +1,151 @@
+// Riccati recursion for the equality-constrained, stage-wise QP of a multiple-shooting OCP:
+//
+//   minimise  sum_{k=0}^{N-1} [ 1/2 [dx;du]' [Q_k S_k'; S_k R_k] [dx;du] + q_k' dx + r_k' du ]
+//             + 1/2 dx_N' Q_N dx_N + q_N' dx_N
+//   s.t.      dx_0 = dx0 (given),   dx_{k+1} = A_k dx_k + B_k du_k + b_k,   k = 0..N-1.
+//
+// Shapes: Q_k NX x NX, S_k NU x NX (the lower-left block), R_k NU x NU, A_k NX x NX,
+// B_k NX x NU. Q_k and R_k are used as given (pass symmetric matrices).
+//
+// Multiplier sign convention. With the Lagrangian
+//   L = cost + lambda_0' (dx0 - dx_0) + sum_{k=0}^{N-1} lambda_{k+1}' (A_k dx_k + B_k du_k + b_k - dx_{k+1})
+// stationarity gives  lambda_k = Q_k dx_k + S_k' du_k + q_k + A_k' lambda_{k+1}  (k < N),
+// lambda_N = Q_N dx_N + q_N, i.e. lambda_k = P_k dx_k + p_k = gradient of the cost-to-go.
+// lambda_0 multiplies the initial-state constraint with the same convention.
+//
+// Backward recursion (P_N = Q_N, p_N = q_N; k = N-1..0):
+//   H = R + B'PB + regularisation*I,  G = S + B'PA,  h = r + B'(P b + p)
+//   K = -H^{-1} G,  kff = -H^{-1} h
+//   P_k = Q + A'PA + G'K (symmetrised),  p_k = q + A'(P b + p) + G' kff
+// Forward: du_k = K_k dx_k + kff_k, dx_{k+1} = A_k dx_k + B_k du_k + b_k, lambda_k = P_k dx_k + p_k.
+//
+// All storage is allocated in the constructor; solve() does not allocate.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/StdVector>
+
+#include <vector>
+
+namespace climb::solver {
+
+template <int NX, int NU>
+class Riccati {
+  static_assert(NX > 0 && NU > 0, "Riccati needs fixed, positive sizes");
+
+ public:
+  using MatXX = Eigen::Matrix<double, NX, NX>;
+  using MatUU = Eigen::Matrix<double, NU, NU>;
+  using MatUX = Eigen::Matrix<double, NU, NX>;
+  using MatXU = Eigen::Matrix<double, NX, NU>;
+  using VecX = Eigen::Matrix<double, NX, 1>;
+  using VecU = Eigen::Matrix<double, NU, 1>;
+  template <typename T>
+  using Array = std::vector<T, Eigen::aligned_allocator<T>>;
+
+  // N >= 1 stages. All data zero-initialised.
+  explicit Riccati(int N);
+
+  int horizon() const { return N_; }
+
+  // Problem data (inputs). Q, q have N+1 entries (index N: terminal); the others N.
+  Array<MatXX> Q;
+  Array<MatUX> S;
+  Array<MatUU> R;
+  Array<VecX> q;
+  Array<VecU> r;
+  Array<MatXX> A;
+  Array<MatXU> B;
+  Array<VecX> b;
+
+  // Added to the diagonal of every H_k (default 0).
+  double regularisation = 0.0;
+
+  // Solution (outputs): dx, lambda have N+1 entries; du has N.
+  Array<VecX> dx;
+  Array<VecU> du;
+  Array<VecX> lambda;
+
+  // Recursion by-products (outputs): cost-to-go P_k, p_k (N+1 entries, index N = Q_N, q_N)
+  // and the affine feedback law du_k = K_k dx_k + kff_k (N entries).
+  Array<MatXX> P;
+  Array<VecX> p;
+  Array<MatUX> K;
+  Array<VecU> kff;
+
+  // Solves the QP for the initial state dx0. Returns false if some H_k (after adding
+  // `regularisation`) is not positive definite; then dx, du, lambda are left untouched
+  // (P, p, K, kff are partially overwritten and meaningless).
+  bool solve(const VecX& dx0);
+
+ private:
+  int N_;
+  Eigen::LLT<MatUU> llt_;
+};
+
+template <int NX, int NU>
+Riccati<NX, NU>::Riccati(int N)
+    : Q(N + 1, MatXX::Zero()),
+      S(N, MatUX::Zero()),
+      R(N, MatUU::Zero()),
+      q(N + 1, VecX::Zero()),
+      r(N, VecU::Zero()),
+      A(N, MatXX::Zero()),
+      B(N, MatXU::Zero()),
+      b(N, VecX::Zero()),
+      dx(N + 1, VecX::Zero()),
+      du(N, VecU::Zero()),
+      lambda(N + 1, VecX::Zero()),
+      P(N + 1, MatXX::Zero()),
+      p(N + 1, VecX::Zero()),
+      K(N, MatUX::Zero()),
+      kff(N, VecU::Zero()),
+      N_(N) {}
+
+template <int NX, int NU>
+bool Riccati<NX, NU>::solve(const VecX& dx0) {
+  P[N_] = Q[N_];
+  p[N_] = q[N_];
+  for (int k = N_ - 1; k >= 0; --k) {
+    const MatXX& Pn = P[k + 1];
+    const MatXU PB = Pn * B[k];
+    const VecX Pbp = Pn * b[k] + p[k + 1];
+    MatUU H = R[k];
+    H.noalias() += B[k].transpose() * PB;
+    H.diagonal().array() += regularisation;
+    MatUX G = S[k];
+    G.noalias() += PB.transpose() * A[k];
+    VecU h = r[k];
+    h.noalias() += B[k].transpose() * Pbp;
+
+    llt_.compute(H);
+    if (llt_.info() != Eigen::Success) return false;
+    K[k] = -llt_.solve(G);
+    kff[k] = -llt_.solve(h);
+
+    MatXX Pk = Q[k];
+    Pk.noalias() += A[k].transpose() * Pn * A[k];
+    Pk.noalias() += G.transpose() * K[k];
+    P[k] = 0.5 * (Pk + Pk.transpose());
+    VecX pk = q[k];
+    pk.noalias() += A[k].transpose() * Pbp;
+    pk.noalias() += G.transpose() * kff[k];
+    p[k] = pk;
+  }
+
+  dx[0] = dx0;
+  for (int k = 0; k < N_; ++k) {
+    du[k] = K[k] * dx[k] + kff[k];
+    dx[k + 1] = A[k] * dx[k] + B[k] * du[k] + b[k];
+    lambda[k] = P[k] * dx[k] + p[k];
+  }
+  lambda[N_] = P[N_] * dx[N_] + p[N_];
+  return true;
+}
+
+// Sizes instantiated once in riccati.cpp (others are instantiated where used).
+extern template class Riccati<4, 2>;
+extern template class Riccati<12, 12>;
+
+}  // namespace climb::solver
