@@ -28,9 +28,8 @@ namespace {
 
 // The identifier a parameter declaration declares ("const double *x" -> "x").
 std::string param_name(const std::string& decl) {
-    std::size_t end = decl.size();
-    std::size_t begin = decl.find_last_of(" *");
-    return decl.substr(begin == std::string::npos ? 0 : begin + 1, end);
+    const std::size_t begin = decl.find_last_of(" *");
+    return decl.substr(begin == std::string::npos ? 0 : begin + 1);
 }
 
 class Writer {
@@ -39,6 +38,8 @@ public:
 
     void function(const CFunction& f) {
         out_ << "/* " << f.doc << " */\n" << c_prototype(f) << " {\n";
+        // Not every function reads every argument of the common signature (n_holds
+        // in a cost without holds): silence -Wunused-parameter once for all.
         for (const auto& p : f.params) out_ << "    (void)" << param_name(p) << ";\n";
 
         std::vector<int> roots;

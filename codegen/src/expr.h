@@ -133,8 +133,6 @@ private:
     std::vector<HoldReduction> reductions_;
     std::map<std::pair<int, std::vector<int>>, int> reduction_ids_;  // (kernel, args + mask bit)
     int zero_, one_;
-
-    friend class Differentiator;
 };
 
 }  // namespace climb::codegen
