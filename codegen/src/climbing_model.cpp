@@ -215,8 +215,8 @@ ClimbingModel::Vec ClimbingModel::tipspace_curvature(const Vec& x, int weight_of
     return H;
 }
 
-std::vector<std::pair<std::string, int>> ClimbingModel::outputs(const std::string& array, const Vec& values) {
-    std::vector<std::pair<std::string, int>> out;
+ClimbingModel::Outputs ClimbingModel::outputs(const std::string& array, const Vec& values) {
+    Outputs out;
     for (std::size_t i = 0; i < values.size(); ++i) out.emplace_back(array + "[" + std::to_string(i) + "]", values[i]);
     return out;
 }
@@ -235,8 +235,14 @@ std::vector<int> concat(std::vector<int> a, const std::vector<int>& b) {
 }
 }  // namespace
 
+ClimbingModel::Outputs ClimbingModel::join(std::initializer_list<Outputs> parts) {
+    Outputs out;
+    for (const Outputs& part : parts) out.insert(out.end(), part.begin(), part.end());
+    return out;
+}
+
 void ClimbingModel::add(const std::string& function, const std::string& doc, std::vector<std::string> params,
-                        std::vector<std::pair<std::string, int>> outs) {
+                        Outputs outs) {
     functions_.push_back({robot_.name + "_" + function, doc, std::move(params), std::move(outs)});
 }
 
@@ -264,61 +270,52 @@ void ClimbingModel::build_functions() {
 
     const Vec f = dynamics(x_, u_);
     add("dyn", "continuous dynamics xdot = f(x, u)", {X, U, "double *xdot"}, outputs("xdot", f));
-    auto dyn_jac_out = outputs("xdot", f);
-    for (auto& o : outputs("fx", column_major(jacobian(g_, f, x_), nx_, nx_))) dyn_jac_out.push_back(o);
-    for (auto& o : outputs("fu", column_major(jacobian(g_, f, u_), nx_, nu_))) dyn_jac_out.push_back(o);
-    add("dyn_jac", "f and its Jacobians fx (nx x nx), fu (nx x nu), column-major", {X, U, "double *xdot", "double *fx", "double *fu"},
-        dyn_jac_out);
+    add("dyn_jac", "f and its Jacobians fx (nx x nx), fu (nx x nu), column-major",
+        {X, U, "double *xdot", "double *fx", "double *fu"},
+        join({outputs("xdot", f), outputs("fx", column_major(jacobian(g_, f, x_), nx_, nx_)),
+              outputs("fu", column_major(jacobian(g_, f, u_), nx_, nu_))}));
 
     const Vec xn = discrete_step(x_, u_, h_);
     add("step", "discrete step over h, inputs held", {X, U, "double h", "double *x_next"}, outputs("x_next", xn));
-    auto sens = outputs("x_next", xn);
-    for (auto& o : outputs("A", column_major(jacobian(g_, xn, x_), nx_, nx_))) sens.push_back(o);
-    for (auto& o : outputs("B", column_major(jacobian(g_, xn, u_), nx_, nu_))) sens.push_back(o);
     add("step_sens", "discrete step with forward sensitivities A = dx+/dx, B = dx+/du, column-major",
-        {X, U, "double h", "double *x_next", "double *A", "double *B"}, sens);
+        {X, U, "double h", "double *x_next", "double *A", "double *B"},
+        join({outputs("x_next", xn), outputs("A", column_major(jacobian(g_, xn, x_), nx_, nx_)),
+              outputs("B", column_major(jacobian(g_, xn, u_), nx_, nu_))}));
 
     const int l = stage_cost(x_, u_);
     const Vec gl = gradient(g_, l, z);
+    const Outputs cost_grad = join({{{"*l", l}}, outputs("g", gl)});
     add("stage_cost", "stage cost l(x, u, p)", {X, U, P, HOLDS, NH, "double *l"}, {{"*l", l}});
-    auto with_grad = outputs("g", gl);
-    with_grad.insert(with_grad.begin(), {"*l", l});
-    add("stage_cost_grad", "stage cost and gradient in z = [x; u]", {X, U, P, HOLDS, NH, "double *l", "double *g"}, with_grad);
-    auto exact = with_grad;
-    for (auto& o : outputs("H", hessian_of_gradient(g_, gl, z))) exact.push_back(o);
+    add("stage_cost_grad", "stage cost and gradient in z = [x; u]", {X, U, P, HOLDS, NH, "double *l", "double *g"},
+        cost_grad);
     add("stage_cost_hess", "stage cost, gradient and exact Hessian in z = [x; u]",
-        {X, U, P, HOLDS, NH, "double *l", "double *g", "double *H"}, exact);
+        {X, U, P, HOLDS, NH, "double *l", "double *g", "double *H"},
+        join({cost_grad, outputs("H", hessian_of_gradient(g_, gl, z))}));
     Vec Ht = tipspace_curvature(x_, layout_.sm, nz);
     for (int i = 0; i < nu_; ++i) {
         const std::size_t d = static_cast<std::size_t>(nx_ + i) * (nz + 1);
         Ht[d] = g_.mul(g_.constant(2.0), p_[layout_.su + i]);
     }
-    auto tipspace = with_grad;
-    for (auto& o : outputs("H", Ht)) tipspace.push_back(o);
     add("stage_cost_hess_tipspace", "stage cost, gradient and the convex tip-space Hessian",
-        {X, U, P, HOLDS, NH, "double *l", "double *g", "double *H"}, tipspace);
+        {X, U, P, HOLDS, NH, "double *l", "double *g", "double *H"}, join({cost_grad, outputs("H", Ht)}));
 
     const int phi = terminal_cost(x_);
     const Vec gphi = gradient(g_, phi, x_);
+    const Outputs term_grad = join({{{"*phi", phi}}, outputs("g", gphi)});
     add("terminal_cost", "terminal cost Phi(x, p)", {X, P, HOLDS, NH, "double *phi"}, {{"*phi", phi}});
-    auto term = outputs("g", gphi);
-    term.insert(term.begin(), {"*phi", phi});
-    auto term_exact = term;
-    for (auto& o : outputs("H", hessian_of_gradient(g_, gphi, x_))) term_exact.push_back(o);
     add("terminal_cost_hess", "terminal cost, gradient and exact Hessian in x",
-        {X, P, HOLDS, NH, "double *phi", "double *g", "double *H"}, term_exact);
-    auto term_tip = term;
-    for (auto& o : outputs("H", tipspace_curvature(x_, layout_.smf, nx_))) term_tip.push_back(o);
+        {X, P, HOLDS, NH, "double *phi", "double *g", "double *H"},
+        join({term_grad, outputs("H", hessian_of_gradient(g_, gphi, x_))}));
     add("terminal_cost_hess_tipspace", "terminal cost, gradient and the convex tip-space Hessian",
-        {X, P, HOLDS, NH, "double *phi", "double *g", "double *H"}, term_tip);
+        {X, P, HOLDS, NH, "double *phi", "double *g", "double *H"},
+        join({term_grad, outputs("H", tipspace_curvature(x_, layout_.smf, nx_))}));
 
     int H = l;
     for (int i = 0; i < nx_; ++i) H = g_.add(H, g_.mul(lambda_[i], f[i]));
     const Vec gH = gradient(g_, H, z);
-    auto ham = outputs("Hx", Vec(gH.begin(), gH.begin() + nx_));
-    for (auto& o : outputs("Hu", Vec(gH.begin() + nx_, gH.end()))) ham.push_back(o);
     add("hamiltonian_grad", "H_x and H_u of H = l + lambda' f",
-        {X, U, "const double *lambda", P, HOLDS, NH, "double *Hx", "double *Hu"}, ham);
+        {X, U, "const double *lambda", P, HOLDS, NH, "double *Hx", "double *Hu"},
+        join({outputs("Hx", Vec(gH.begin(), gH.begin() + nx_)), outputs("Hu", Vec(gH.begin() + nx_, gH.end()))}));
 }
 
 namespace {

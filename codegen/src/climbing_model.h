@@ -4,6 +4,7 @@
 // solvers use, each as a CFunction ready for the emitter.
 #pragma once
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -48,9 +49,10 @@ private:
     Vec tipspace_curvature(const Vec& x, int weight_offset, int n);
 
     void build_functions();
-    void add(const std::string& function, const std::string& doc, std::vector<std::string> params,
-             std::vector<std::pair<std::string, int>> outputs);
-    static std::vector<std::pair<std::string, int>> outputs(const std::string& array, const Vec& values);
+    using Outputs = std::vector<std::pair<std::string, int>>;  // lvalue, node
+    void add(const std::string& function, const std::string& doc, std::vector<std::string> params, Outputs outs);
+    static Outputs outputs(const std::string& array, const Vec& values);
+    static Outputs join(std::initializer_list<Outputs> parts);
 
     RobotDescription robot_;
     int nx_, nu_, nq_;

@@ -7,23 +7,6 @@ namespace climb::codegen {
 
 namespace {
 
-// Nodes the outputs depend on, in increasing id (= topological) order.
-std::vector<int> reachable(const Graph& g, const std::vector<int>& outputs) {
-    std::vector<char> seen(g.size(), 0);
-    std::vector<int> stack(outputs.begin(), outputs.end());
-    std::vector<int> order;
-    while (!stack.empty()) {
-        const int id = stack.back();
-        stack.pop_back();
-        if (seen[id]) continue;
-        seen[id] = 1;
-        order.push_back(id);
-        for (int d : g.deps(id)) stack.push_back(d);
-    }
-    std::sort(order.begin(), order.end());
-    return order;
-}
-
 // d(kernel sum)/d(arg i): the same sum with i appended to its multi-index.
 int hold_sum_partial(Graph& g, int id, int i) {
     const Node n = g.node(id);
@@ -42,7 +25,7 @@ int hold_sum_partial(Graph& g, int id, int i) {
 std::vector<int> forward(Graph& g, const std::vector<int>& outputs,
                          const std::vector<int>& inputs, const std::vector<int>& seeds) {
     if (inputs.size() != seeds.size()) throw std::invalid_argument("forward: one seed per input");
-    const std::vector<int> order = reachable(g, outputs);
+    const std::vector<int> order = g.reachable(outputs);
     std::vector<int> tangent(g.size(), -1);  // indexed by node id of the original graph
     const int zero = g.zero();
     for (std::size_t i = 0; i < inputs.size(); ++i)
@@ -90,7 +73,7 @@ std::vector<int> forward(Graph& g, const std::vector<int>& outputs,
 std::vector<int> reverse(Graph& g, const std::vector<int>& outputs,
                          const std::vector<int>& adjoint_seeds, const std::vector<int>& inputs) {
     if (outputs.size() != adjoint_seeds.size()) throw std::invalid_argument("reverse: one seed per output");
-    const std::vector<int> order = reachable(g, outputs);
+    const std::vector<int> order = g.reachable(outputs);
     const int zero = g.zero();
     std::vector<int> adj(g.size(), zero);
     for (std::size_t i = 0; i < outputs.size(); ++i) adj[outputs[i]] = g.add(adj[outputs[i]], adjoint_seeds[i]);

@@ -93,14 +93,7 @@ private:
     // Kahn's algorithm over the needed nodes: scalars as soon as they are ready,
     // hold sums only when no scalar is ready, all ready sums in one loop.
     void schedule(const std::vector<int>& roots) {
-        std::set<int> needed;
-        std::vector<int> stack = roots;
-        while (!stack.empty()) {
-            const int id = stack.back();
-            stack.pop_back();
-            if (!needed.insert(id).second) continue;
-            for (int d : g_.deps(id)) stack.push_back(d);
-        }
+        const std::vector<int> needed = g_.reachable(roots);
         std::map<int, int> waiting;              // node -> deps not yet emitted
         std::map<int, std::vector<int>> users;
         std::priority_queue<int, std::vector<int>, std::greater<int>> ready_scalars;
@@ -192,17 +185,9 @@ private:
             return it->second;
         };
         auto emit_nodes = [&](const std::vector<int>& roots) {
-            std::set<int> needed;
-            std::vector<int> stack = roots;
-            while (!stack.empty()) {
-                const int id = stack.back();
-                stack.pop_back();
-                if (local.count(id) || !needed.insert(id).second) continue;
-                for (int d : g_.deps(id)) stack.push_back(d);
-            }
-            for (int id : needed) {  // std::set: increasing id, a topological order
+            for (int id : g_.reachable(roots)) {  // a topological order
                 const Node& n = g_.node(id);
-                if (n.op == Op::Const || n.op == Op::Input) continue;
+                if (n.op == Op::Const || n.op == Op::Input || local.count(id)) continue;
                 if (n.op == Op::HoldSum) throw std::logic_error("emit_c: nested hold sums");
                 const std::string name = prefix + std::to_string(id);
                 out_ << "            const double " << name << " = "

@@ -253,4 +253,20 @@ std::vector<int> Graph::deps(int id) const {
     }
 }
 
+std::vector<int> Graph::reachable(const std::vector<int>& roots) const {
+    std::vector<char> seen(nodes_.size(), 0);
+    std::vector<int> stack(roots.begin(), roots.end());
+    std::vector<int> order;
+    while (!stack.empty()) {
+        const int id = stack.back();
+        stack.pop_back();
+        if (seen[id]) continue;
+        seen[id] = 1;
+        order.push_back(id);
+        for (int d : deps(id)) stack.push_back(d);
+    }
+    std::sort(order.begin(), order.end());
+    return order;
+}
+
 }  // namespace climb::codegen

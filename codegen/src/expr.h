@@ -107,6 +107,8 @@ public:
 
     // Operands a node depends on (for HoldSum: the reduction's outer arguments).
     std::vector<int> deps(int id) const;
+    // Every node the roots depend on, roots included, in increasing id (= topological) order.
+    std::vector<int> reachable(const std::vector<int>& roots) const;
 
     int zero() const { return zero_; }
     int one() const { return one_; }
