@@ -45,6 +45,14 @@ void fill_random_costs(Riccati<NX, NU>& rc, std::mt19937& gen) {
   rc.q[N] = random_matrix<Eigen::Matrix<double, NX, 1>>(gen);
 }
 
+// Random stable-ish dynamics for the 4-state, 2-input problems: A near I/2, B scaled.
+void fill_random_dynamics(Riccati<4, 2>& rc, std::mt19937& gen, double b_scale = 1.0) {
+  for (int k = 0; k < rc.horizon(); ++k) {
+    rc.A[k] = 0.5 * Eigen::Matrix4d::Identity() + 0.4 * random_matrix<Eigen::Matrix4d>(gen);
+    rc.B[k] = b_scale * random_matrix<Eigen::Matrix<double, 4, 2>>(gen);
+  }
+}
+
 struct DenseSolution {
   Eigen::VectorXd x, u, lambda;  // stacked dx_0..dx_N, du_0..du_{N-1}, lambda_0..lambda_N
 };
@@ -125,10 +133,7 @@ TEST(Riccati, MatchesDenseKktRandomSmall) {
   for (int trial = 0; trial < 5; ++trial) {
     Riccati<4, 2> rc(10);
     fill_random_costs(rc, gen);
-    for (int k = 0; k < rc.horizon(); ++k) {
-      rc.A[k] = 0.5 * Eigen::Matrix4d::Identity() + 0.4 * random_matrix<Eigen::Matrix4d>(gen);
-      rc.B[k] = random_matrix<Eigen::Matrix<double, 4, 2>>(gen);
-    }
+    fill_random_dynamics(rc, gen);
     const Eigen::Vector4d dx0 =
         trial == 0 ? Eigen::Vector4d::Zero() : random_matrix<Eigen::Vector4d>(gen);
     SCOPED_TRACE(trial);
@@ -156,10 +161,7 @@ TEST(Riccati, NonConvexRButPositiveReducedHessianStillSolves) {
   std::mt19937 gen(4);
   Riccati<4, 2> rc(6);
   fill_random_costs(rc, gen);
-  for (int k = 0; k < rc.horizon(); ++k) {
-    rc.A[k] = 0.5 * Eigen::Matrix4d::Identity() + 0.4 * random_matrix<Eigen::Matrix4d>(gen);
-    rc.B[k] = random_matrix<Eigen::Matrix<double, 4, 2>>(gen);
-  }
+  fill_random_dynamics(rc, gen);
   rc.S[rc.horizon() - 1].setZero();
   rc.R[rc.horizon() - 1] = -0.01 * Eigen::Matrix2d::Identity();
   expect_matches_dense(rc, random_matrix<Eigen::Vector4d>(gen));
@@ -202,10 +204,7 @@ TEST(Riccati, IndefiniteHessianDetected) {
   std::mt19937 gen(99);
   Riccati<4, 2> rc(10);
   fill_random_costs(rc, gen);
-  for (int k = 0; k < rc.horizon(); ++k) {
-    rc.A[k] = 0.5 * Eigen::Matrix4d::Identity() + 0.4 * random_matrix<Eigen::Matrix4d>(gen);
-    rc.B[k] = 0.1 * random_matrix<Eigen::Matrix<double, 4, 2>>(gen);
-  }
+  fill_random_dynamics(rc, gen, 0.1);
   const Eigen::Vector4d dx0 = random_matrix<Eigen::Vector4d>(gen);
   ASSERT_TRUE(rc.solve(dx0));  // convex as generated
 
