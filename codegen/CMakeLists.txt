@@ -32,16 +32,17 @@ foreach(robot_file IN LISTS CLIMB_ROBOT_FILES)
   list(APPEND generated_sources ${c_file})
 endforeach()
 set(registry_file ${CLIMB_GENERATED_DIR}/climb_models.c)
+set(sizes_file ${CLIMB_GENERATED_DIR}/climb_model_sizes.h)
 add_custom_command(
-  OUTPUT ${registry_file}
-  COMMAND climb-codegen registry ${CLIMB_ROBOT_FILES} --out ${registry_file}
+  OUTPUT ${registry_file} ${sizes_file}
+  COMMAND climb-codegen registry ${CLIMB_ROBOT_FILES} --out ${registry_file} --sizes ${sizes_file}
   DEPENDS climb-codegen ${CLIMB_ROBOT_FILES}
   COMMENT "Generating the robot registry"
   VERBATIM)
 set(CLIMB_GENERATED_SOURCES ${generated_sources} ${registry_file} CACHE INTERNAL "generated C sources")
 
 # Generated C is strict C99 and must compile without a single warning.
-add_library(climb_models STATIC ${generated_sources} ${registry_file})
+add_library(climb_models STATIC ${generated_sources} ${registry_file} ${sizes_file})
 set_target_properties(climb_models PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
                                               POSITION_INDEPENDENT_CODE ON)
 target_compile_options(climb_models PRIVATE -Wall -Wextra -Werror)

@@ -77,4 +77,9 @@ GeneratedRobot generate_robot(const RobotDescription& robot, const std::string& 
 std::string generate_registry(const std::vector<std::string>& robot_names,
                               const std::vector<std::string>& header_names);
 
+// climb_model_sizes.h: CLIMB_FOR_EACH_MODEL_SIZE(X) expands X(nx, nu) once per
+// distinct size among the robots, so a solver can instantiate its fixed-size
+// matrices for every robot the build knows, and none other.
+std::string generate_sizes(std::vector<std::pair<int, int>> sizes);
+
 }  // namespace climb::codegen

@@ -51,6 +51,9 @@ int main(int argc, char** argv) {
     auto* registry = app.add_subcommand("registry", "generate climb_models.c, the table of every robot");
     registry->add_option("robot_files", robot_files, "robot descriptions; headers are named after their stems")->required();
     registry->add_option("--out", registry_out, "C file to write")->required();
+    std::string sizes_out;
+    registry->add_option("--sizes", sizes_out,
+                         "also write a header listing every robot's (nx, nu), for solvers with fixed-size matrices");
 
     std::vector<std::string> check_files;
     auto* check = app.add_subcommand("check", "validate robot files and summarise what would be generated");
@@ -65,11 +68,16 @@ int main(int argc, char** argv) {
             write_file(c_out, gen.c_file);
         } else if (*registry) {
             std::vector<std::string> names, headers;
+            std::vector<std::pair<int, int>> sizes;
             for (const auto& f : robot_files) {
-                names.push_back(load_robot(f).name);
+                const RobotDescription desc = load_robot(f);
+                names.push_back(desc.name);
                 headers.push_back(fs::path(f).stem().string() + ".h");
+                const ClimbingModel model(desc);
+                sizes.emplace_back(model.nx(), model.nu());
             }
             write_file(registry_out, generate_registry(names, headers));
+            if (!sizes_out.empty()) write_file(sizes_out, generate_sizes(sizes));
         } else if (*check) {
             for (const auto& f : check_files) {
                 const RobotDescription desc = load_robot(f);
