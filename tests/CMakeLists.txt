@@ -7,6 +7,11 @@ add_executable(climb_tests
   test_reference_selfcheck.cpp
   test_generated_derivatives.cpp
   test_generated_vs_reference.cpp
+  test_metrics.cpp
+  test_integrator_cvodes.cpp
+  test_sqp.cpp
+  test_closed_loop.cpp
+  test_integrators_agree.cpp
   test_riccati.cpp)
 target_include_directories(climb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(climb_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,264 @@
+#include "solver/closed_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+namespace climb::solver {
+
+namespace {
+
+// The release arbitration of spec section 8, as state carried between updates:
+//  * one limb at a time may let go: the holding limb with the largest Qh (ties
+//    to the lowest tip); it stays designated until it grasps a new hold;
+//  * its field sums only the free holds above the one it left (a foot's only
+//    those below the waist); every other limb's field holds only its own hold,
+//    with Sm and Smf multiplied by holding_weight;
+//  * after regrasp_timeout without a new grasp it is offered a free higher hold
+//    within near_hold of its tip, or else its old hold back.
+class Arbitration {
+public:
+    Arbitration(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o)
+        : m_(m), wall_(wall), o_(o), own_(m.ntips, -1), near_count_(m.ntips, 0), near_hold_(m.ntips, -1) {}
+
+    // Each limb starts attached to the hold nearest its tip.
+    void start(const double* tips) {
+        for (int k = 0; k < m_.ntips; ++k) own_[k] = nearest(k, tips, std::numeric_limits<double>::infinity(), -1);
+    }
+
+    // Decide fields and weights for this update; writes the hold masks and the
+    // Sm/Smf blocks of p.
+    void update(double t, const double* tips, double waist_y, const double* qh, std::vector<double>& holds,
+                std::vector<double>& p) {
+        detect_grasp(t, tips);
+        if (flying_ < 0) choose_limb(t, tips, qh);
+        for (std::size_t j = 0; j < wall_.size(); ++j) {
+            unsigned mask = 0;
+            for (int k = 0; k < m_.ntips; ++k)
+                if (visible(k, static_cast<int>(j), t, tips, waist_y)) mask |= 1u << k;
+            holds[j * CLIMB_HOLD_STRIDE + 3] = static_cast<double>(mask & wall_[j].mask);
+        }
+        for (int k = 0; k < m_.ntips; ++k) {
+            const double w = k == flying_ ? 1.0 : o_.holding_weight;
+            p[m_.p_sm + k] = o_.Sm * w;
+            p[m_.p_smf + k] = o_.Smf * w;
+        }
+    }
+
+    int flying() const { return flying_; }
+
+private:
+    const climb_model& m_;
+    const std::vector<WallHold>& wall_;
+    const ClimbOptions& o_;
+    std::vector<int> own_;         // the hold each limb is attached to
+    std::vector<int> near_count_;  // consecutive updates near near_hold_
+    std::vector<int> near_hold_;
+    int flying_ = -1;              // the designated limb, or -1
+    int left_ = -1;                // the hold it left
+    double since_ = 0.0;           // when it was designated
+    int fallback_ = -1;            // after the timeout: the one hold it may take
+
+    static bool is_foot(const climb_model& m, int k) {
+        // Tips whose link chain starts at a link pointing down in the nominal pose
+        // are feet: their field is limited to holds below the waist.
+        int link = m.tip_link[k];
+        while (m.link_parent[link] >= 0) link = m.link_parent[link];
+        return m.x_nominal[link] < 0;
+    }
+
+    double distance(int k, const double* tips, int j) const {
+        return std::hypot(tips[2 * k] - wall_[j].x, tips[2 * k + 1] - wall_[j].y);
+    }
+
+    int nearest(int k, const double* tips, double within, int exclude) const {
+        int best = -1;
+        double best_d = within;
+        for (std::size_t j = 0; j < wall_.size(); ++j) {
+            if (static_cast<int>(j) == exclude || !((wall_[j].mask >> k) & 1u)) continue;
+            const double d = distance(k, tips, static_cast<int>(j));
+            if (d <= best_d) {
+                best_d = d;
+                best = static_cast<int>(j);
+            }
+        }
+        return best;
+    }
+
+    bool free_hold(int j, int self) const {
+        for (int k = 0; k < m_.ntips; ++k)
+            if (k != self && own_[k] == j) return false;
+        return true;
+    }
+
+    bool visible(int k, int j, double t, const double* tips, double waist_y) const {
+        if (k != flying_) return own_[k] == j;
+        if (t - since_ >= o_.regrasp_timeout) return j == (fallback_ >= 0 ? fallback_ : left_);
+        (void)tips;
+        const bool above = wall_[j].y > wall_[left_].y + 1e-9;
+        const bool foot_ok = !is_foot(m_, k) || wall_[j].y < waist_y;
+        return j != left_ && above && foot_ok && free_hold(j, k);
+    }
+
+    // A grasp: the designated limb within r_grasp of a hold of its field other than
+    // the one it left, for t_grasp_min.
+    void detect_grasp(double t, const double* tips) {
+        if (flying_ < 0) return;
+        const int k = flying_;
+        const int j = nearest(k, tips, o_.metrics.r_grasp, -1);
+        if (j >= 0 && j == near_hold_[k]) ++near_count_[k];
+        else near_count_[k] = j >= 0 ? 1 : 0;
+        near_hold_[k] = j;
+        const bool timed_out = t - since_ >= o_.regrasp_timeout;
+        const bool allowed = j >= 0 && (timed_out ? j == (fallback_ >= 0 ? fallback_ : left_) : j != left_);
+        if (allowed && near_count_[k] * o_.dt_ctrl >= o_.metrics.t_grasp_min - 1e-9) {
+            own_[k] = j;
+            flying_ = -1;
+        }
+        if (timed_out && fallback_ < 0) {
+            // Once: a free hold above the left one within near_hold of the tip, else go back.
+            int best = -1;
+            double best_d = o_.near_hold;
+            for (std::size_t i = 0; i < wall_.size(); ++i) {
+                const int h = static_cast<int>(i);
+                if (h == left_ || wall_[i].y <= wall_[left_].y || !free_hold(h, k) || !((wall_[i].mask >> k) & 1u)) continue;
+                const double d = distance(k, tips, h);
+                if (d <= best_d) {
+                    best_d = d;
+                    best = h;
+                }
+            }
+            fallback_ = best >= 0 ? best : left_;
+        }
+    }
+
+    // Designate the holding limb with the largest Qh; only limbs at their own hold count.
+    void choose_limb(double t, const double* tips, const double* qh) {
+        int best = -1;
+        for (int k = 0; k < m_.ntips; ++k) {
+            if (own_[k] < 0 || distance(k, tips, own_[k]) > o_.metrics.r_grasp) continue;
+            if (best < 0 || qh[k] > qh[best] || (qh[k] == qh[best] && tips[2 * k + 1] < tips[2 * best + 1])) best = k;
+        }
+        // Every limb must be holding before one may go (none is still returning).
+        for (int k = 0; k < m_.ntips; ++k)
+            if (own_[k] < 0 || distance(k, tips, own_[k]) > o_.metrics.r_grasp) return;
+        if (best < 0) return;
+        flying_ = best;
+        left_ = own_[best];
+        since_ = t;
+        fallback_ = -1;
+        near_count_[best] = 0;
+        near_hold_[best] = -1;
+    }
+};
+
+}  // namespace
+
+ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o) {
+    if (wall.empty()) throw std::invalid_argument("climb: a wall needs holds");
+    const int nt = m.ntips, nx = m.nx, nu = m.nu;
+
+    Ocp ocp = reference_ocp(m);
+    ocp.stages = o.stages;
+    ocp.horizon = o.horizon;
+    ocp.hessian = o.hessian;
+    ocp.u_lower.assign(nu, -o.u_bound);
+    ocp.u_upper.assign(nu, o.u_bound);
+    ocp.p[m.p_sigma] = o.sigma;
+    for (int k = 0; k < nt; ++k) {
+        ocp.p[m.p_sm + k] = o.Sm;
+        ocp.p[m.p_smf + k] = o.Smf;
+    }
+    for (int k = 0; k <= nt; ++k) ocp.p[m.p_sh + k] = o.Sh;
+    for (int i = 0; i < nu; ++i) ocp.p[m.p_su + i] = o.Su;
+    for (const WallHold& h : wall) ocp.holds.insert(ocp.holds.end(), {h.x, h.y, h.s, static_cast<double>(h.mask)});
+
+    std::vector<double> x(m.x_nominal, m.x_nominal + nx);
+    if (o.start_perturbation > 0) {
+        std::mt19937_64 rng(o.seed);
+        std::uniform_real_distribution<double> d(-o.start_perturbation, o.start_perturbation);
+        for (int i = 0; i < m.nlinks; ++i) x[i] += d(rng);
+    }
+    std::vector<double> tips(2 * nt), tips_next(2 * nt), x_next(nx);
+    m.tips(x.data(), tips.data());
+
+    Arbitration arbitration(m, wall, o);
+    std::vector<double> qh(nt + 1, 0.0);
+    if (o.release == Release::Arbitrated) {
+        arbitration.start(tips.data());
+        arbitration.update(0.0, tips.data(), x[m.nlinks + 1], qh.data(), ocp.holds, ocp.p);
+    }
+
+    // A converged solve before the first update (spec section 7: without it RTI
+    // leaves the reference at once), handed to the closed-loop optimiser.
+    auto solver = make_optimizer(o.optimizer, m, o.stages);
+    {
+        auto start = make_optimizer("sqp", m, o.stages);
+        start->solve(ocp, x.data());
+        solver->set_guess(start->states(), start->inputs());
+    }
+
+    ClimbResult r;
+    std::vector<ClimbSample> samples;
+    std::vector<double> plan, u(nu);
+    int plan_age = 0;
+    long iterations = 0;
+    double t = 0.0;
+    const int steps = static_cast<int>(std::ceil(o.time_limit / o.dt_ctrl - 1e-9));
+    for (int step = 0; step <= steps; ++step) {
+        t = step * o.dt_ctrl;
+        samples.push_back({t, tips, x[m.nlinks + 1]});
+        if (x[m.nlinks + 1] >= o.goal_height || step == steps) break;
+
+        for (int k = 0; k <= nt; ++k) ocp.p[m.p_qh + k] = qh[k];
+        if (o.release == Release::Arbitrated)
+            arbitration.update(t, tips.data(), x[m.nlinks + 1], qh.data(), ocp.holds, ocp.p);
+
+        const SolveStats st = solver->solve(ocp, x.data());
+        ++r.updates;
+        iterations += st.iterations;
+        r.solve_seconds.push_back(st.seconds);
+        const bool failed = st.status == SolveStatus::QpFailed || st.status == SolveStatus::NonFinite ||
+                            st.status == SolveStatus::LineSearchFailed;
+        if (!failed) {
+            plan = solver->inputs();
+            plan_age = 0;
+        } else {
+            // Keep the previous plan, shifted by the updates since it was made.
+            ++r.solver_failures;
+            if (r.status.empty()) r.status = to_string(st.status);
+            ++plan_age;
+        }
+        const int stage = std::min(static_cast<int>(plan_age * o.dt_ctrl / ocp.stage_length()), o.stages - 1);
+        if (plan.empty()) std::fill(u.begin(), u.end(), 0.0);
+        else std::copy(plan.begin() + stage * nu, plan.begin() + (stage + 1) * nu, u.begin());
+        if (o.record_trace)
+            r.trace.push_back({t, x, u, tips, qh, o.release == Release::Arbitrated ? arbitration.flying() : -1,
+                               st.seconds, st.iterations, to_string(st.status)});
+
+        // The plant: the same kinematic model, exact over the update (u held).
+        m.step(x.data(), u.data(), o.dt_ctrl, x_next.data());
+        m.tips(x_next.data(), tips_next.data());
+        // Qh_k = integral of (v_ref - v_k,y): exactly v_ref dt - (rise of tip k) per update.
+        for (int k = 0; k < nt; ++k) qh[k] += o.v_ref * o.dt_ctrl - (tips_next[2 * k + 1] - tips[2 * k + 1]);
+        qh[nt] += o.v_ref * o.dt_ctrl - (x_next[m.nlinks + 1] - x[m.nlinks + 1]);
+        if (o.release == Release::Arbitrated && o.qh_max > 0)
+            for (double& q : qh) q = std::clamp(q, 0.0, o.qh_max);
+        x.swap(x_next);
+        tips.swap(tips_next);
+    }
+
+    std::vector<HoldPoint> points;
+    for (const WallHold& h : wall) points.push_back({h.id, h.x, h.y});
+    MetricsOptions mo = o.metrics;
+    mo.goal_height = o.goal_height;
+    r.metrics = climb_metrics(samples, points, nt, mo);
+    r.solve_time = solve_time_stats(r.solve_seconds, o.dt_ctrl);
+    r.mean_iterations = r.updates ? static_cast<double>(iterations) / r.updates : 0.0;
+    if (r.status.empty()) r.status = r.metrics.climbed ? "climbed" : "time_limit";
+    return r;
+}
+
+}  // namespace climb::solver

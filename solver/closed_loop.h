@@ -1,0 +1,76 @@
+// The closed loop of spec section 4: at every update solve the OCP from the
+// measured state, apply the first input, advance the plant by dt_ctrl, update
+// the speed-lag weights Qh from the plant's motion, and stop when the waist
+// reaches the goal or the time runs out.
+//
+// Release rules (which limb may let go, which holds each limb's field sums):
+//  * patent     — the patent's rule exactly: every limb sees every hold it may
+//                 use, every Qh acts, no clamps.
+//  * arbitrated — spec section 8: at most one limb in flight; see closed_loop.cpp.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solver/metrics.h"
+#include "solver/optimizer.h"
+
+namespace climb::solver {
+
+enum class Release { Patent, Arbitrated };
+
+struct WallHold {
+    int id;
+    double x, y, s;
+    unsigned mask;  // limbs that may use it (bit k = tip k)
+};
+
+struct ClimbOptions {
+    std::string optimizer = "rti";
+    Release release = Release::Arbitrated;
+    double dt_ctrl = 0.01;      // s, update period
+    double time_limit = 60.0;   // s
+    double goal_height = 3.0;   // waist y (m)
+    double v_ref = 0.1;         // m/s
+    int stages = 20;
+    double horizon = 1.0;       // s
+    double sigma = 100.0;
+    double u_bound = 2.0;
+    Hessian hessian = Hessian::TipSpace;
+    // Weights (spec section 7's tuned values for the grid wall).
+    double Sm = 1.0, Smf = 1.0, Sh = 10.0, Su = 1.0;
+    // Arbitration (section 8).
+    double holding_weight = 5.0;  // Sm and Smf factor for limbs that hold
+    double qh_max = 1.0;          // clamp of every Qh to [0, qh_max]; <= 0: no clamp
+    double regrasp_timeout = 2.0; // s in flight before the limb settles for a near hold
+    double near_hold = 0.1;       // m, "a free higher hold within 0.1 m"
+    MetricsOptions metrics;       // r_grasp, t_grasp_min (goal_height is set from above)
+    double start_perturbation = 0.0;  // rad, added to every joint angle of the start pose
+    unsigned seed = 0;                // for the perturbation
+    bool record_trace = false;
+};
+
+// One control update, when ClimbOptions::record_trace is set.
+struct ClimbTraceRow {
+    double t;
+    std::vector<double> x, u, tips, qh;
+    int flying;  // the limb arbitration lets go, or -1
+    double solve_seconds;
+    int iterations;
+    const char* status;
+};
+
+struct ClimbResult {
+    ClimbMetrics metrics;
+    SolveTimeStats solve_time;
+    std::vector<double> solve_seconds;  // per update
+    int updates = 0;
+    int solver_failures = 0;            // updates whose status was a failure
+    double mean_iterations = 0.0;
+    std::string status;                 // "climbed", "time_limit", or the first failure
+    std::vector<ClimbTraceRow> trace;
+};
+
+ClimbResult climb(const climb_model& model, const std::vector<WallHold>& wall, const ClimbOptions& options);
+
+}  // namespace climb::solver

@@ -1,0 +1,84 @@
+#include "solver/integrator_discrete.h"
+
+#include <Eigen/Core>
+
+namespace climb::solver {
+
+namespace {
+using MatMap = Eigen::Map<Eigen::MatrixXd>;
+using CMatMap = Eigen::Map<const Eigen::MatrixXd>;
+using VecMap = Eigen::Map<Eigen::VectorXd>;
+}  // namespace
+
+DiscreteIntegrator::DiscreteIntegrator(const climb_model& m)
+    : m_(m),
+      x_(m.nx),
+      A_(m.nx * m.nx),
+      B_(m.nx * m.nu),
+      g_(m.nx + m.nu),
+      H_((m.nx + m.nu) * (m.nx + m.nu)),
+      S_((m.nx + m.nu) * (m.nx + m.nu)),
+      HS_((m.nx + m.nu) * (m.nx + m.nu)) {}
+
+void DiscreteIntegrator::stage(const StageData& d, const double* x, const double* u, Hessian kind,
+                               bool derivatives, StageResult& out) {
+    const int nx = m_.nx, nu = m_.nu, nz = nx + nu;
+    const double tau[3] = {0.0, 0.5 * d.h, d.h};
+    const double weight[3] = {d.h / 6, 4 * d.h / 6, d.h / 6};
+    out.cost = 0.0;
+    if (derivatives) {
+        std::fill(out.grad.begin(), out.grad.end(), 0.0);
+        std::fill(out.hess.begin(), out.hess.end(), 0.0);
+    }
+    // S = d(x(tau), u)/dz = [[A, B], [0, I]]; its constant part is set once per call.
+    MatMap S(S_.data(), nz, nz);
+    if (derivatives) {
+        S.setZero();
+        S.bottomRightCorner(nu, nu).setIdentity();
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (!derivatives) {
+            if (i == 0) std::copy(x, x + nx, x_.begin());
+            else m_.step(x, u, tau[i], x_.data());
+            double l;
+            m_.stage_cost(x_.data(), u, d.p, d.holds, d.n_holds, &l);
+            out.cost += weight[i] * l;
+            continue;
+        }
+        m_.step_sens(x, u, tau[i], x_.data(), A_.data(), B_.data());
+        double l;
+        if (kind == Hessian::TipSpace)
+            m_.stage_cost_hess_tipspace(x_.data(), u, d.p, d.holds, d.n_holds, &l, g_.data(), H_.data());
+        else
+            m_.stage_cost_hess(x_.data(), u, d.p, d.holds, d.n_holds, &l, g_.data(), H_.data());
+        out.cost += weight[i] * l;
+        S.topLeftCorner(nx, nx) = CMatMap(A_.data(), nx, nx);
+        S.topRightCorner(nx, nu) = CMatMap(B_.data(), nx, nu);
+        const CMatMap H(H_.data(), nz, nz);
+        MatMap HS(HS_.data(), nz, nz);
+        HS.noalias() = H * S;
+        MatMap(out.hess.data(), nz, nz).noalias() += weight[i] * S.transpose() * HS;
+        VecMap(out.grad.data(), nz).noalias() += weight[i] * S.transpose() * Eigen::Map<const Eigen::VectorXd>(g_.data(), nz);
+        if (i == 2) {
+            std::copy(x_.begin(), x_.end(), out.x_next.begin());
+            std::copy(A_.begin(), A_.end(), out.A.begin());
+            std::copy(B_.begin(), B_.end(), out.B.begin());
+        }
+    }
+    if (!derivatives) m_.step(x, u, d.h, out.x_next.data());
+}
+
+void terminal_cost(const StageData& d, const double* x, Hessian kind, bool derivatives, double& phi,
+                   std::vector<double>& grad, std::vector<double>& hess) {
+    const climb_model& m = *d.model;
+    if (!derivatives) {
+        m.terminal_cost(x, d.p, d.holds, d.n_holds, &phi);
+        return;
+    }
+    if (kind == Hessian::TipSpace)
+        m.terminal_cost_hess_tipspace(x, d.p, d.holds, d.n_holds, &phi, grad.data(), hess.data());
+    else
+        m.terminal_cost_hess(x, d.p, d.holds, d.n_holds, &phi, grad.data(), hess.data());
+}
+
+}  // namespace climb::solver

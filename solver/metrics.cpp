@@ -1,0 +1,197 @@
+#include "solver/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace climb::solver {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kGraspTimeTolerance = 1e-9;  // s
+
+// Index into `holds` of the hold tip (x, y) holds, or -1.
+int held_hold(double x, double y, const std::vector<HoldPoint>& holds, double r_grasp) {
+  int best = -1;
+  double best_d2 = r_grasp * r_grasp;
+  for (std::size_t j = 0; j < holds.size(); ++j) {
+    const double dx = x - holds[j].x;
+    const double dy = y - holds[j].y;
+    const double d2 = dx * dx + dy * dy;
+    // <= for the first candidate (boundary included), < afterwards (ties: first listed).
+    if (best < 0 ? d2 <= best_d2 : d2 < best_d2) {
+      best = static_cast<int>(j);
+      best_d2 = d2;
+    }
+  }
+  return best;
+}
+
+double ratio(double num, double den) {
+  if (den == 0.0) return std::numeric_limits<double>::infinity();
+  return num / den;
+}
+
+// Type-7 quantile of sorted values at h = num (n - 1) / den, exactly positioned.
+double quantile_sorted_exact(const std::vector<double>& sorted, long long num, long long den) {
+  const long long n = static_cast<long long>(sorted.size());
+  const long long scaled = num * (n - 1);
+  const long long lo = scaled / den;
+  const double frac = static_cast<double>(scaled % den) / static_cast<double>(den);
+  if (lo + 1 >= n || frac == 0.0) return sorted[static_cast<std::size_t>(lo)];
+  const double a = sorted[static_cast<std::size_t>(lo)];
+  const double b = sorted[static_cast<std::size_t>(lo + 1)];
+  return a + frac * (b - a);
+}
+
+}  // namespace
+
+ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
+                           const std::vector<HoldPoint>& holds, int ntips,
+                           const MetricsOptions& options) {
+  if (ntips < 0) throw std::invalid_argument("climb_metrics: ntips < 0");
+  if (!(options.r_grasp >= 0.0)) throw std::invalid_argument("climb_metrics: r_grasp must be >= 0");
+  if (std::isnan(options.t_grasp_min)) throw std::invalid_argument("climb_metrics: t_grasp_min is NaN");
+  const std::size_t n = samples.size();
+  const std::size_t nt = static_cast<std::size_t>(ntips);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (samples[i].tip_xy.size() != 2 * nt)
+      throw std::invalid_argument("climb_metrics: sample " + std::to_string(i) + " has " +
+                                  std::to_string(samples[i].tip_xy.size()) +
+                                  " tip coordinates, expected " + std::to_string(2 * nt));
+    if (!std::isfinite(samples[i].t))
+      throw std::invalid_argument("climb_metrics: sample " + std::to_string(i) + " has a non-finite time");
+    if (i > 0 && samples[i].t < samples[i - 1].t)
+      throw std::invalid_argument("climb_metrics: sample times decrease at sample " + std::to_string(i));
+  }
+
+  ClimbMetrics m;
+  m.hold_sequence.assign(nt, {});
+  if (n == 0) return m;
+
+  // Sample periods (sample-and-hold; the last takes the previous period).
+  std::vector<double> dt(n, 0.0);
+  for (std::size_t i = 0; i + 1 < n; ++i) dt[i] = samples[i + 1].t - samples[i].t;
+  if (n >= 2) dt[n - 1] = dt[n - 2];
+  for (double d : dt) m.duration += d;
+
+  // Climb time and best height.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double wy = samples[i].waist_y;
+    if (!m.climbed && wy >= options.goal_height) {
+      m.climbed = true;
+      m.climb_time = samples[i].t;
+    }
+    if (!std::isnan(wy) && !(wy <= m.best_height)) m.best_height = wy;  // NaN best_height: take wy
+  }
+
+  // Which hold (index into holds, -1: none) each tip holds at each sample.
+  std::vector<int> held(n * nt, -1);  // held[i * nt + k]
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < nt; ++k)
+      held[i * nt + k] =
+          held_hold(samples[i].tip_xy[2 * k], samples[i].tip_xy[2 * k + 1], holds, options.r_grasp);
+
+  // Holding intervals -> grasps, per limb.
+  std::vector<std::vector<int>> grasp_hold_index(nt);  // per limb, index into holds
+  for (std::size_t k = 0; k < nt; ++k) {
+    std::size_t i = 0;
+    while (i < n) {
+      const int h = held[i * nt + k];
+      if (h < 0) {
+        ++i;
+        continue;
+      }
+      std::size_t last = i;
+      while (last + 1 < n && held[(last + 1) * nt + k] == h) ++last;
+      const double start = samples[i].t;
+      const double end = samples[last].t + dt[last];
+      if (end - start >= options.t_grasp_min - kGraspTimeTolerance) {
+        m.grasps.push_back(Grasp{static_cast<int>(k), holds[static_cast<std::size_t>(h)].id, start, end});
+        m.hold_sequence[k].push_back(holds[static_cast<std::size_t>(h)].id);
+        grasp_hold_index[k].push_back(h);
+      }
+      i = last + 1;
+    }
+  }
+  std::stable_sort(m.grasps.begin(), m.grasps.end(), [](const Grasp& a, const Grasp& b) {
+    return std::tie(a.start, a.limb) < std::tie(b.start, b.limb);
+  });
+
+  for (const auto& seq : grasp_hold_index)
+    for (std::size_t g = 1; g < seq.size(); ++g)
+      if (holds[static_cast<std::size_t>(seq[g])].y < holds[static_cast<std::size_t>(seq[g - 1])].y)
+        ++m.downward_regrasps;
+
+  // Support.
+  double w_ge2 = 0.0, w_ge3 = 0.0;
+  int c_ge2 = 0, c_ge3 = 0;
+  m.support_min = ntips;
+  for (std::size_t i = 0; i < n; ++i) {
+    int support = 0;
+    for (std::size_t k = 0; k < nt; ++k)
+      if (held[i * nt + k] >= 0) ++support;
+    m.support_min = std::min(m.support_min, support);
+    if (support >= 2) {
+      w_ge2 += dt[i];
+      ++c_ge2;
+    }
+    if (support >= 3) {
+      w_ge3 += dt[i];
+      ++c_ge3;
+    }
+  }
+  if (m.duration > 0.0) {
+    m.share_support_ge2 = std::min(1.0, w_ge2 / m.duration);
+    m.share_support_ge3 = std::min(1.0, w_ge3 / m.duration);
+  } else {
+    m.share_support_ge2 = static_cast<double>(c_ge2) / static_cast<double>(n);
+    m.share_support_ge3 = static_cast<double>(c_ge3) / static_cast<double>(n);
+  }
+  m.max_limbs_in_flight = ntips - m.support_min;
+  return m;
+}
+
+double quantile_linear(std::vector<double> values, double q) {
+  if (!(q >= 0.0 && q <= 1.0)) throw std::invalid_argument("quantile_linear: q must be in [0, 1]");
+  for (double v : values)
+    if (std::isnan(v)) throw std::invalid_argument("quantile_linear: NaN value");
+  if (values.empty()) return kNaN;
+  std::sort(values.begin(), values.end());
+  const double h = q * static_cast<double>(values.size() - 1);
+  const double lo_d = std::floor(h);
+  const std::size_t lo = static_cast<std::size_t>(lo_d);
+  if (lo + 1 >= values.size()) return values.back();
+  const double frac = h - lo_d;
+  if (frac == 0.0) return values[lo];
+  return values[lo] + frac * (values[lo + 1] - values[lo]);
+}
+
+SolveTimeStats solve_time_stats(const std::vector<double>& seconds, double dt_ctrl) {
+  if (!(dt_ctrl > 0.0)) throw std::invalid_argument("solve_time_stats: dt_ctrl must be > 0");
+  for (double s : seconds)
+    if (!(s >= 0.0)) throw std::invalid_argument("solve_time_stats: negative or NaN solve time");
+  SolveTimeStats st;
+  st.count = static_cast<int>(seconds.size());
+  if (seconds.empty()) return st;
+
+  std::vector<double> ms(seconds.size());
+  for (std::size_t i = 0; i < seconds.size(); ++i) ms[i] = seconds[i] * 1e3;
+  std::sort(ms.begin(), ms.end());
+  double sum = 0.0;
+  for (double v : ms) sum += v;
+  st.mean = sum / static_cast<double>(ms.size());
+  st.median = quantile_sorted_exact(ms, 1, 2);
+  st.p95 = quantile_sorted_exact(ms, 95, 100);
+  st.max = ms.back();
+  st.realtime_factor = ratio(dt_ctrl * 1e3, st.median);
+  st.realtime_factor_p95 = ratio(dt_ctrl * 1e3, st.p95);
+  return st;
+}
+
+}  // namespace climb::solver

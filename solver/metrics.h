@@ -1,0 +1,120 @@
+// Metrics of a closed-loop climb (shared/spec/climbing-nmpc.md §5), computed from its
+// sampled history. Pure, deterministic functions on plain data: no solver, robot or file
+// knowledge. Times in seconds, lengths in metres, except SolveTimeStats (milliseconds).
+//
+// Definitions fixed here (the reports use exactly these):
+//
+// * Samples and time weighting. Sample i stands for the half-open interval
+//   [t_i, t_i + dt_i) with dt_i = t_{i+1} - t_i; the last sample takes the previous
+//   period, dt_{n-1} = dt_{n-2} (sample-and-hold). A single sample has dt = 0. Sample
+//   times must be finite and non-decreasing (equal times give zero-duration samples).
+//   The run's duration is the sum of the dt_i.
+// * Holding. Tip k holds hold j at a sample when |p_k - h_j| <= r_grasp (Euclidean, in
+//   the wall plane, boundary included). If several holds qualify, the nearest one; an
+//   exact tie goes to the hold listed first. A tip with a NaN coordinate holds nothing.
+// * Holding interval: a maximal run of consecutive samples in which tip k holds the same
+//   hold. Moving straight from one hold to another (without a sample holding nothing)
+//   ends one interval and starts the next. start = t of the first sample, end = t of the
+//   last sample + its dt_i (so a run that reaches the end of the history ends at
+//   t_{n-1} + dt_{n-2}). A run present at the first sample or still open at the last is
+//   an interval like any other.
+// * Grasp: a holding interval with end - start >= t_grasp_min - 1e-9 s (the 1e-9 s
+//   absorbs round-off in sample times such as i * 0.01). Shorter intervals are touches:
+//   they count for support but are not grasps.
+// * Hold choice (hold_sequence): per limb, the hold ids of its grasps in time order. A
+//   limb that lets go of a hold and grasps it again appears twice.
+// * Downward regrasp: a pair of consecutive grasps of one limb whose second hold is
+//   strictly lower (y) than the first. Touches in between are ignored.
+// * Climb time: the time of the first sample with waist_y >= goal_height (a sample time,
+//   not interpolated). goal_height NaN (the default) means the goal is never reached.
+// * Support at a sample: the number of limbs holding some hold (touch or grasp). support_min
+//   is the minimum over all samples (zero-duration samples included); the shares are the
+//   time-weighted fractions of the run with support >= 2 and >= 3. If the run's duration
+//   is zero (a single sample, or all times equal) the shares are the fractions of samples.
+// * Limbs in flight at a sample: ntips - support (limbs not holding). With this
+//   definition max_limbs_in_flight == ntips - support_min.
+// * Empty history (no samples): climbed = false, climb_time = best_height = NaN, no
+//   grasps, hold_sequence = ntips empty lists, support_min = 0, shares = 0,
+//   downward_regrasps = 0, max_limbs_in_flight = 0, duration = 0.
+//
+// Invalid input throws std::invalid_argument: ntips < 0, a tip_xy of size != 2*ntips,
+// r_grasp negative or NaN, t_grasp_min NaN, a non-finite or decreasing sample time.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+namespace climb::solver {
+
+struct HoldPoint {
+  int id;       // hold id as in the wall file
+  double x, y;  // m
+};
+
+// One control update of the closed loop.
+struct ClimbSample {
+  double t;                     // s
+  std::vector<double> tip_xy;   // 2*ntips: x0 y0 x1 y1 ...
+  double waist_y;               // m
+};
+
+struct MetricsOptions {
+  double r_grasp = 0.05;      // m
+  double t_grasp_min = 0.1;   // s
+  double goal_height = std::numeric_limits<double>::quiet_NaN();  // waist, m; NaN: no goal
+};
+
+// A holding interval of at least t_grasp_min.
+struct Grasp {
+  int limb;      // tip index 0..ntips-1
+  int hold;      // hold id (HoldPoint::id)
+  double start;  // s, time of the first holding sample
+  double end;    // s, time of the last holding sample + its period
+};
+
+struct ClimbMetrics {
+  bool climbed = false;
+  double climb_time = std::numeric_limits<double>::quiet_NaN();   // s; NaN if never
+  double best_height = std::numeric_limits<double>::quiet_NaN();  // max waist_y; NaN if no samples
+  double duration = 0.0;                                          // s, sum of sample periods
+  std::vector<Grasp> grasps;                    // all limbs, sorted by (start, limb)
+  std::vector<std::vector<int>> hold_sequence;  // per limb: hold ids of its grasps in time order
+  int support_min = 0;
+  double share_support_ge2 = 0.0;  // time-weighted fraction in [0, 1]
+  double share_support_ge3 = 0.0;
+  int downward_regrasps = 0;
+  int max_limbs_in_flight = 0;
+};
+
+ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
+                           const std::vector<HoldPoint>& holds, int ntips,
+                           const MetricsOptions& options = MetricsOptions{});
+
+// Linear-interpolation quantile of `values` (any order), q in [0, 1]: with the values
+// sorted x_0 <= ... <= x_{n-1} and h = q (n - 1), the result is
+// x_floor(h) + (h - floor(h)) (x_floor(h)+1 - x_floor(h))  (Hyndman-Fan type 7, numpy's
+// default, Excel PERCENTILE.INC). q = 0.5 gives the usual median (mean of the two middle
+// values for an even count). NaN for no values. Throws std::invalid_argument for q outside
+// [0, 1] or a NaN value.
+double quantile_linear(std::vector<double> values, double q);
+
+// Solve-time statistics. Input: wall-clock seconds per control update; output in ms.
+// p95 = quantile_linear(., 0.95); for the exact positions 0.95 (n - 1) and 0.5 (n - 1)
+// are computed in integer arithmetic. realtime_factor = dt_ctrl / median solve time
+// (> 1: faster than real time; the median, not the mean, so that a few slow updates do
+// not hide the typical one), realtime_factor_p95 = dt_ctrl / p95 (the pessimistic one).
+// A zero denominator gives +inf. No values: count = 0, every other field NaN.
+// Throws std::invalid_argument for a negative or NaN solve time, or dt_ctrl not > 0.
+struct SolveTimeStats {
+  int count = 0;
+  double mean = std::numeric_limits<double>::quiet_NaN();    // ms
+  double median = std::numeric_limits<double>::quiet_NaN();  // ms
+  double p95 = std::numeric_limits<double>::quiet_NaN();     // ms
+  double max = std::numeric_limits<double>::quiet_NaN();     // ms
+  double realtime_factor = std::numeric_limits<double>::quiet_NaN();      // dt_ctrl / median
+  double realtime_factor_p95 = std::numeric_limits<double>::quiet_NaN();  // dt_ctrl / p95
+};
+
+SolveTimeStats solve_time_stats(const std::vector<double>& seconds, double dt_ctrl);
+
+}  // namespace climb::solver

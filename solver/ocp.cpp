@@ -1,0 +1,30 @@
+#include "solver/ocp.h"
+
+#include <cmath>
+
+namespace climb::solver {
+
+Ocp reference_ocp(const climb_model& model) {
+    Ocp ocp;
+    ocp.model = &model;
+    ocp.p.assign(model.np, 0.0);
+    ocp.p[model.p_sigma] = 100.0;
+    ocp.u_lower.assign(model.nu, -2.0);
+    ocp.u_upper.assign(model.nu, 2.0);
+    ocp.x_lower.assign(model.x_lower, model.x_lower + model.nx);
+    ocp.x_upper.assign(model.x_upper, model.x_upper + model.nx);
+    return ocp;
+}
+
+const char* to_string(SolveStatus s) {
+    switch (s) {
+        case SolveStatus::Converged: return "converged";
+        case SolveStatus::IterationLimit: return "iteration_limit";
+        case SolveStatus::QpFailed: return "qp_failed";
+        case SolveStatus::LineSearchFailed: return "line_search_failed";
+        case SolveStatus::NonFinite: return "non_finite";
+    }
+    return "unknown";
+}
+
+}  // namespace climb::solver

@@ -1,0 +1,266 @@
+// SQP on the multiple-shooting OCP, structure-exploiting: every iteration
+// linearises each stage (the prediction integrator's A, B, cost gradient and
+// Hessian), solves the stage-wise QP with its bounds by BoxQp (interior point
+// over Riccati on fixed-size matrices), and takes the step through a
+// backtracking line search on the l1 merit function J + mu sum |defects|
+// (spec section 8: full steps chatter and drop the robot).
+//
+// `rti` is this with one iteration per update (more on demand when the KKT
+// residual stays above a threshold); `sqp` iterates to convergence.
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "solver/box_qp.h"
+#include "solver/integrator_cvodes.h"
+#include "solver/integrator_discrete.h"
+#include "solver/optimizer.h"
+
+namespace climb::solver {
+
+template <int NX, int NU>
+class Sqp final : public Optimizer {
+public:
+    using QP = BoxQp<NX, NU>;
+    using VecX = typename QP::VecX;
+    using VecU = typename QP::VecU;
+
+    Sqp(const climb_model& m, int stages, const OptimizerOptions& options, const char* name)
+        : m_(m), N_(stages), options_(options), name_(name), qp_(stages), integrator_(m),
+          stage_(stages), trial_(stages), X_((stages + 1) * NX, 0.0), U_(stages * NU, 0.0),
+          Xt_(X_.size()), Ut_(U_.size()), lambda_(stages + 1, VecX::Zero()),
+          gN_(NX), HN_(NX * NX) {
+        if (m.nx != NX || m.nu != NU) throw std::invalid_argument("Sqp: model sizes differ from the template's");
+        for (auto& s : stage_) s.resize(m);
+        for (auto& s : trial_) s.resize(m);
+    }
+
+    const char* name() const override { return name_; }
+    const char* version() const override { return "1"; }
+    const std::vector<double>& states() const override { return X_; }
+    const std::vector<double>& inputs() const override { return U_; }
+    void set_guess(const std::vector<double>& states, const std::vector<double>& inputs) override {
+        if (states.size() != X_.size() || inputs.size() != U_.size())
+            throw std::invalid_argument("set_guess: wrong trajectory sizes");
+        X_ = states;
+        U_ = inputs;
+        initialised_ = true;
+    }
+
+    SolveStats solve(const Ocp& ocp, const double* x0) override {
+        const auto start = std::chrono::steady_clock::now();
+        SolveStats st;
+        if (ocp.model != &m_ || ocp.stages != N_) throw std::invalid_argument("Sqp::solve: OCP of another model or horizon");
+        if (!initialised_) initial_guess(ocp, x0);
+        else if (options_.warm_start == WarmStart::Shift) shift(ocp);
+        data_ = StageData{&m_, ocp.p.data(), ocp.holds.data(), ocp.n_holds(), ocp.stage_length()};
+        x0_ = Eigen::Map<const VecX>(x0);
+
+        for (int it = 0;; ++it) {
+            const double cost = linearise(ocp);
+            st.cost = cost;
+            st.kkt = kkt_residual();
+            if (!std::isfinite(cost) || !std::isfinite(st.kkt)) {
+                st.status = SolveStatus::NonFinite;
+                break;
+            }
+            if (st.kkt <= options_.kkt_tolerance) {
+                st.status = SolveStatus::Converged;
+                break;
+            }
+            if (it >= options_.max_iterations) {
+                st.status = SolveStatus::IterationLimit;
+                break;
+            }
+            if (it >= options_.min_iterations && options_.on_demand_kkt > 0 && st.kkt <= options_.on_demand_kkt) {
+                st.status = SolveStatus::IterationLimit;
+                break;
+            }
+            if (!solve_qp(ocp, st)) {
+                st.status = SolveStatus::QpFailed;
+                break;
+            }
+            if (!line_search(ocp, cost, st)) {
+                st.status = SolveStatus::LineSearchFailed;
+                break;
+            }
+            st.iterations = it + 1;
+        }
+        st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return st;
+    }
+
+private:
+    const climb_model& m_;
+    const int N_;
+    OptimizerOptions options_;
+    const char* name_;
+    QP qp_;
+    DiscreteIntegrator integrator_;
+    std::unique_ptr<CvodesIntegrator> cvodes_;  // made on first use of Integrator::Cvodes
+    std::vector<StageResult> stage_, trial_;
+    std::vector<double> X_, U_, Xt_, Ut_;  // iterate and line-search trial, row per stage
+    typename QP::template Array<VecX> lambda_;
+    std::vector<double> gN_, HN_;
+    StageData data_;
+    VecX x0_;
+    double mu_ = 1.0;  // merit penalty
+    bool initialised_ = false;
+
+    double* x(std::vector<double>& v, int k) { return v.data() + k * NX; }
+    double* u(std::vector<double>& v, int k) { return v.data() + k * NU; }
+
+    void initial_guess(const Ocp& ocp, const double* x0) {
+        for (int k = 0; k <= N_; ++k) std::copy(x0, x0 + NX, x(X_, k));
+        for (int k = 0; k < N_; ++k)
+            for (int i = 0; i < NU; ++i) u(U_, k)[i] = std::clamp(0.0, ocp.u_lower[i], ocp.u_upper[i]);
+        initialised_ = true;
+    }
+
+    void shift(const Ocp& ocp) {
+        std::copy(X_.begin() + NX, X_.end(), X_.begin());
+        std::copy(U_.begin() + NU, U_.end(), U_.begin());
+        StageData d{&m_, ocp.p.data(), ocp.holds.data(), ocp.n_holds(), ocp.stage_length()};
+        m_.step(x(X_, N_ - 1), u(U_, N_ - 1), d.h, x(X_, N_));
+    }
+
+    void integrate(const Ocp& ocp, const double* xk, const double* uk, bool derivatives, StageResult& out) {
+        if (ocp.integrator == Integrator::Discrete) {
+            integrator_.stage(data_, xk, uk, ocp.hessian, derivatives, out);
+            return;
+        }
+        if (!cvodes_) cvodes_ = std::make_unique<CvodesIntegrator>(m_);
+        cvodes_->stage(data_, xk, uk, ocp.hessian, out);  // always with derivatives
+    }
+
+    // Stage linearisations at the iterate; returns J there.
+    double linearise(const Ocp& ocp) {
+        double J = 0.0;
+        for (int k = 0; k < N_; ++k) {
+            integrate(ocp, x(X_, k), u(U_, k), true, stage_[k]);
+            J += stage_[k].cost;
+        }
+        double phi;
+        terminal_cost(data_, x(X_, N_), ocp.hessian, true, phi, gN_, HN_);
+        return J + phi;
+    }
+
+    double defect_norm1(std::vector<double>& X, const std::vector<StageResult>& st) const {
+        double c = 0.0;
+        for (int i = 0; i < NX; ++i) c += std::fabs(x0_[i] - X[i]);
+        for (int k = 0; k < N_; ++k)
+            for (int i = 0; i < NX; ++i) c += std::fabs(st[k].x_next[i] - X[(k + 1) * NX + i]);
+        return c;
+    }
+
+    // max |stationarity| and |defect| with the current multipliers.
+    double kkt_residual() {
+        double r = 0.0;
+        for (int i = 0; i < NX; ++i) r = std::max(r, std::fabs(x0_[i] - X_[i]));
+        for (int k = 0; k < N_; ++k) {
+            const StageResult& s = stage_[k];
+            const Eigen::Map<const Eigen::Matrix<double, NX, NX>> A(s.A.data());
+            const Eigen::Map<const Eigen::Matrix<double, NX, NU>> B(s.B.data());
+            const Eigen::Map<const Eigen::Matrix<double, NX + NU, 1>> g(s.grad.data());
+            VecU ru = g.template tail<NU>() + B.transpose() * lambda_[k + 1] - qp_.zu_lower[k] + qp_.zu_upper[k];
+            r = std::max(r, ru.cwiseAbs().maxCoeff());
+            if (k > 0) {
+                VecX rx = g.template head<NX>() + A.transpose() * lambda_[k + 1] - lambda_[k] - qp_.zx_lower[k] +
+                          qp_.zx_upper[k];
+                r = std::max(r, rx.cwiseAbs().maxCoeff());
+            }
+            for (int i = 0; i < NX; ++i) r = std::max(r, std::fabs(s.x_next[i] - X_[(k + 1) * NX + i]));
+        }
+        VecX rN = Eigen::Map<const VecX>(gN_.data()) - lambda_[N_] - qp_.zx_lower[N_] + qp_.zx_upper[N_];
+        return std::max(r, rN.cwiseAbs().maxCoeff());
+    }
+
+    bool solve_qp(const Ocp& ocp, SolveStats& st) {
+        auto& P = qp_.qp;
+        for (int k = 0; k < N_; ++k) {
+            const StageResult& s = stage_[k];
+            const Eigen::Map<const Eigen::Matrix<double, NX + NU, NX + NU>> H(s.hess.data());
+            P.Q[k] = H.template topLeftCorner<NX, NX>();
+            P.S[k] = H.template bottomLeftCorner<NU, NX>();
+            P.R[k] = H.template bottomRightCorner<NU, NU>();
+            P.q[k] = Eigen::Map<const Eigen::Matrix<double, NX + NU, 1>>(s.grad.data()).template head<NX>();
+            P.r[k] = Eigen::Map<const Eigen::Matrix<double, NX + NU, 1>>(s.grad.data()).template tail<NU>();
+            P.A[k] = Eigen::Map<const Eigen::Matrix<double, NX, NX>>(s.A.data());
+            P.B[k] = Eigen::Map<const Eigen::Matrix<double, NX, NU>>(s.B.data());
+            for (int i = 0; i < NX; ++i) P.b[k][i] = s.x_next[i] - X_[(k + 1) * NX + i];
+            for (int i = 0; i < NU; ++i) {
+                qp_.du_lower[k][i] = ocp.u_lower[i] - U_[k * NU + i];
+                qp_.du_upper[k][i] = ocp.u_upper[i] - U_[k * NU + i];
+            }
+        }
+        P.Q[N_] = Eigen::Map<const Eigen::Matrix<double, NX, NX>>(HN_.data());
+        P.q[N_] = Eigen::Map<const VecX>(gN_.data());
+        for (int k = 1; k <= N_; ++k)
+            for (int i = 0; i < NX; ++i) {
+                qp_.dx_lower[k][i] = ocp.x_lower[i] - X_[k * NX + i];
+                qp_.dx_upper[k][i] = ocp.x_upper[i] - X_[k * NX + i];
+            }
+        const VecX dx0 = x0_ - Eigen::Map<const VecX>(X_.data());
+        // Regularise only as far as needed (an exact Hessian can be indefinite).
+        double reg = options_.regularisation;
+        for (int attempt = 0; attempt < 6; ++attempt) {
+            P.regularisation = reg;
+            if (qp_.solve(dx0)) {
+                st.qp_iterations += qp_.iterations;
+                return true;
+            }
+            reg = reg > 0 ? reg * 100 : 1e-6;
+        }
+        return false;
+    }
+
+    // Backtracking on the l1 merit; on success the iterate and multipliers move.
+    bool line_search(const Ocp& ocp, double cost, SolveStats& st) {
+        const auto& P = qp_.qp;
+        double lambda_max = 0.0;
+        for (const auto& l : P.lambda) lambda_max = std::max(lambda_max, l.cwiseAbs().maxCoeff());
+        mu_ = std::max(mu_, 2.0 * lambda_max + 1e-3);
+        // Directional derivative of the merit along the QP step: the cost's slope,
+        // and the defects, which the linearised step removes entirely.
+        double slope = 0.0;
+        for (int k = 0; k < N_; ++k) {
+            const std::vector<double>& g = stage_[k].grad;
+            for (int i = 0; i < NX; ++i) slope += g[i] * P.dx[k][i];
+            for (int i = 0; i < NU; ++i) slope += g[NX + i] * P.du[k][i];
+        }
+        for (int i = 0; i < NX; ++i) slope += gN_[i] * P.dx[N_][i];
+        const double c0 = defect_norm1(X_, stage_);
+        const double merit0 = cost + mu_ * c0;
+        const double dmerit = slope - mu_ * c0;
+        double alpha = 1.0;
+        for (int cut = 0; cut <= options_.max_line_search_cuts; ++cut, alpha *= 0.5) {
+            for (int k = 0; k <= N_; ++k)
+                for (int i = 0; i < NX; ++i) Xt_[k * NX + i] = X_[k * NX + i] + alpha * P.dx[k][i];
+            for (int k = 0; k < N_; ++k)
+                for (int i = 0; i < NU; ++i) Ut_[k * NU + i] = U_[k * NU + i] + alpha * P.du[k][i];
+            double J = 0.0;
+            for (int k = 0; k < N_; ++k) {
+                integrate(ocp, x(Xt_, k), u(Ut_, k), false, trial_[k]);
+                J += trial_[k].cost;
+            }
+            double phi;
+            terminal_cost(data_, x(Xt_, N_), ocp.hessian, false, phi, gN_, HN_);
+            const double merit = J + phi + mu_ * defect_norm1(Xt_, trial_);
+            // Armijo, with room for rounding: near the optimum the predicted decrease is
+            // below what the cost (hundreds) can resolve, and a step must still be taken.
+            const double rounding = 1e-12 * std::fabs(merit0);
+            if (std::isfinite(merit) && merit <= merit0 + 1e-4 * alpha * std::min(dmerit, 0.0) + rounding) {
+                X_.swap(Xt_);
+                U_.swap(Ut_);
+                for (int k = 0; k <= N_; ++k) lambda_[k] += alpha * (P.lambda[k] - lambda_[k]);
+                return true;
+            }
+            ++st.line_search_cuts;
+        }
+        return false;
+    }
+};
+
+}  // namespace climb::solver

@@ -1,0 +1,345 @@
+// Climb metrics (spec §5) on hand-built histories with known answers.
+#include "solver/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using climb::solver::climb_metrics;
+using climb::solver::ClimbMetrics;
+using climb::solver::ClimbSample;
+using climb::solver::HoldPoint;
+using climb::solver::MetricsOptions;
+using climb::solver::quantile_linear;
+using climb::solver::solve_time_stats;
+using climb::solver::SolveTimeStats;
+
+constexpr double kDt = 0.01;
+constexpr double kFar = 100.0;  // a coordinate far from every hold
+
+// n samples at t = i * kDt; tip positions and waist height from callbacks.
+std::vector<ClimbSample> history(int n, int ntips,
+                                 const std::function<std::pair<double, double>(int i, int k)>& tip,
+                                 const std::function<double(int i)>& waist = [](int) { return 0.0; }) {
+  std::vector<ClimbSample> s(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    auto& si = s[static_cast<std::size_t>(i)];
+    si.t = i * kDt;
+    si.waist_y = waist(i);
+    for (int k = 0; k < ntips; ++k) {
+      const auto p = tip(i, k);
+      si.tip_xy.push_back(p.first);
+      si.tip_xy.push_back(p.second);
+    }
+  }
+  return s;
+}
+
+std::pair<double, double> at(const HoldPoint& h) { return {h.x, h.y}; }
+std::pair<double, double> away() { return {kFar, kFar}; }
+
+TEST(ClimbMetrics, SingleLimbMovesFromHoldAToHoldB) {
+  const HoldPoint A{7, 0.0, 0.0}, B{12, 0.0, 0.3};
+  const std::vector<HoldPoint> holds{A, {3, 0.3, 0.0}, B};
+  // At A for samples 0..49, in flight 50..99, at B (within r_grasp) 100..199.
+  const auto s = history(200, 1, [&](int i, int) {
+    if (i < 50) return at(A);
+    if (i < 100) return std::pair<double, double>{0.15, 0.15};
+    return std::pair<double, double>{B.x + 0.03, B.y - 0.03};
+  });
+  const ClimbMetrics m = climb_metrics(s, holds, 1, MetricsOptions{});
+  ASSERT_EQ(m.grasps.size(), 2u);
+  EXPECT_EQ(m.grasps[0].limb, 0);
+  EXPECT_EQ(m.grasps[0].hold, 7);
+  EXPECT_NEAR(m.grasps[0].start, 0.0, 1e-12);
+  EXPECT_NEAR(m.grasps[0].end, 0.5, 1e-12);
+  EXPECT_EQ(m.grasps[1].hold, 12);
+  EXPECT_NEAR(m.grasps[1].start, 1.0, 1e-12);
+  EXPECT_NEAR(m.grasps[1].end, 2.0, 1e-12);  // last sample 1.99 + previous period
+  ASSERT_EQ(m.hold_sequence.size(), 1u);
+  EXPECT_EQ(m.hold_sequence[0], (std::vector<int>{7, 12}));
+  EXPECT_EQ(m.downward_regrasps, 0);
+  EXPECT_NEAR(m.duration, 2.0, 1e-12);
+  EXPECT_EQ(m.support_min, 0);
+  EXPECT_EQ(m.max_limbs_in_flight, 1);
+  EXPECT_EQ(m.share_support_ge2, 0.0);
+}
+
+TEST(ClimbMetrics, TooShortTouchIsNotAGrasp) {
+  const HoldPoint A{1, 0.0, 0.0}, B{2, 0.0, 0.3}, C{3, 0.0, 0.6};
+  // A touched for 5 samples (0.05 s), B held 9 samples (0.09 s), C held exactly 10 (0.1 s).
+  const auto s = history(60, 1, [&](int i, int) {
+    if (i < 5) return at(A);
+    if (i >= 10 && i < 19) return at(B);
+    if (i >= 30 && i < 40) return at(C);
+    return away();
+  });
+  const ClimbMetrics m = climb_metrics(s, {A, B, C}, 1, MetricsOptions{});
+  ASSERT_EQ(m.grasps.size(), 1u);
+  EXPECT_EQ(m.grasps[0].hold, 3);
+  EXPECT_NEAR(m.grasps[0].end - m.grasps[0].start, 0.1, 1e-12);
+  EXPECT_EQ(m.hold_sequence[0], (std::vector<int>{3}));
+
+  MetricsOptions shorter;
+  shorter.t_grasp_min = 0.05;
+  const ClimbMetrics m2 = climb_metrics(s, {A, B, C}, 1, shorter);
+  EXPECT_EQ(m2.hold_sequence[0], (std::vector<int>{1, 2, 3}));
+}
+
+TEST(ClimbMetrics, TwoHoldsWithinReachChooseTheNearest) {
+  const HoldPoint H1{1, 0.0, 0.0}, H2{2, 0.04, 0.0};
+  // 0..19 at x = 0.01 (nearer H1), 20..39 at x = 0.03 (nearer H2), 40..59 at x = 0.02 (tie).
+  const auto s = history(60, 1, [&](int i, int) {
+    const double x = i < 20 ? 0.01 : (i < 40 ? 0.03 : 0.02);
+    return std::pair<double, double>{x, 0.0};
+  });
+  const ClimbMetrics m = climb_metrics(s, {H1, H2}, 1, MetricsOptions{});
+  // The tie goes to the hold listed first.
+  EXPECT_EQ(m.hold_sequence[0], (std::vector<int>{1, 2, 1}));
+  ASSERT_EQ(m.grasps.size(), 3u);
+  EXPECT_NEAR(m.grasps[1].start, 0.2, 1e-12);
+  EXPECT_NEAR(m.grasps[1].end, 0.4, 1e-12);
+  const ClimbMetrics swapped = climb_metrics(s, {H2, H1}, 1, MetricsOptions{});
+  // Listed first, H2 wins the tie: samples 20..59 are one interval on H2.
+  EXPECT_EQ(swapped.hold_sequence[0], (std::vector<int>{1, 2}));
+}
+
+TEST(ClimbMetrics, GraspRadiusBoundaryIsIncluded) {
+  const HoldPoint H{5, 0.0, 0.0};
+  MetricsOptions o;
+  o.r_grasp = 5.0;  // a 3-4-5 triangle, exact in floating point
+  const auto on = history(20, 1, [](int, int) { return std::pair<double, double>{3.0, 4.0}; });
+  EXPECT_EQ(climb_metrics(on, {H}, 1, o).hold_sequence[0], (std::vector<int>{5}));
+  const auto off = history(20, 1, [](int, int) { return std::pair<double, double>{3.0, 4.0001}; });
+  EXPECT_TRUE(climb_metrics(off, {H}, 1, o).grasps.empty());
+}
+
+std::vector<HoldPoint> four_holds() {
+  return {{0, -0.3, 1.2}, {1, 0.3, 1.2}, {2, -0.3, 0.0}, {3, 0.3, 0.0}};
+}
+
+TEST(ClimbMetrics, SupportWithOneLimbInFlight30Percent) {
+  const auto holds = four_holds();
+  // Limb 2 lets go for samples 30..59 of 100 (30 % of the time).
+  const auto s = history(100, 4, [&](int i, int k) {
+    if (k == 2 && i >= 30 && i < 60) return away();
+    return at(holds[static_cast<std::size_t>(k)]);
+  });
+  const ClimbMetrics m = climb_metrics(s, holds, 4, MetricsOptions{});
+  EXPECT_EQ(m.support_min, 3);
+  EXPECT_EQ(m.share_support_ge3, 1.0);
+  EXPECT_EQ(m.share_support_ge2, 1.0);
+  EXPECT_EQ(m.max_limbs_in_flight, 1);
+  // Limb 2 grasps its hold twice; grasps sorted by (start, limb).
+  ASSERT_EQ(m.grasps.size(), 5u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(m.grasps[static_cast<std::size_t>(k)].limb, k);
+  EXPECT_EQ(m.grasps[4].limb, 2);
+  EXPECT_NEAR(m.grasps[4].start, 0.6, 1e-12);
+  EXPECT_EQ(m.hold_sequence[2], (std::vector<int>{2, 2}));
+  EXPECT_EQ(m.downward_regrasps, 0);
+}
+
+TEST(ClimbMetrics, SupportWithTwoLimbsInFlightTogether) {
+  const auto holds = four_holds();
+  // Limbs 0 and 1 let go together for samples 20..49 of 100.
+  const auto s = history(100, 4, [&](int i, int k) {
+    if (k <= 1 && i >= 20 && i < 50) return away();
+    return at(holds[static_cast<std::size_t>(k)]);
+  });
+  const ClimbMetrics m = climb_metrics(s, holds, 4, MetricsOptions{});
+  EXPECT_EQ(m.support_min, 2);
+  EXPECT_NEAR(m.share_support_ge3, 0.7, 1e-12);
+  EXPECT_EQ(m.share_support_ge2, 1.0);
+  EXPECT_EQ(m.max_limbs_in_flight, 2);
+}
+
+TEST(ClimbMetrics, SupportSharesAreTimeWeighted) {
+  const std::vector<HoldPoint> holds{{0, 0.0, 0.0}, {1, 1.0, 0.0}};
+  // Times 0, 1, 3 -> periods 1, 2, 2 (the last takes the previous one). Support 2, 1, 2.
+  std::vector<ClimbSample> s{{0.0, {0.0, 0.0, 1.0, 0.0}, 0.0},
+                             {1.0, {0.0, 0.0, kFar, kFar}, 0.0},
+                             {3.0, {0.0, 0.0, 1.0, 0.0}, 0.0}};
+  const ClimbMetrics m = climb_metrics(s, holds, 2, MetricsOptions{});
+  EXPECT_NEAR(m.duration, 5.0, 1e-12);
+  EXPECT_NEAR(m.share_support_ge2, 0.6, 1e-12);
+  EXPECT_EQ(m.share_support_ge3, 0.0);
+  EXPECT_EQ(m.support_min, 1);
+  EXPECT_EQ(m.hold_sequence[0], (std::vector<int>{0}));
+  EXPECT_EQ(m.hold_sequence[1], (std::vector<int>{1, 1}));
+  ASSERT_EQ(m.grasps.size(), 3u);
+  EXPECT_EQ(m.grasps[2].limb, 1);
+  EXPECT_EQ(m.grasps[2].start, 3.0);
+  EXPECT_EQ(m.grasps[2].end, 5.0);
+}
+
+TEST(ClimbMetrics, DownwardRegraspIsCounted) {
+  const HoldPoint low{1, 0.0, 0.3}, mid{2, 0.0, 0.6}, high{3, 0.0, 0.9}, mid_side{4, 0.3, 0.6};
+  const std::vector<HoldPoint> holds{low, mid, high, mid_side};
+  // Limb 0: mid -> low (down) -> high.  Limb 1: mid -> mid_side (same height, not down)
+  // -> touch on high (too short, ignored) -> low (down from mid_side).
+  const auto s = history(100, 2, [&](int i, int k) {
+    if (k == 0) {
+      if (i < 20) return at(mid);
+      if (i >= 30 && i < 50) return at(low);
+      if (i >= 60) return at(high);
+      return away();
+    }
+    if (i < 20) return at(mid);
+    if (i >= 30 && i < 50) return at(mid_side);
+    if (i >= 55 && i < 58) return at(high);
+    if (i >= 70) return at(low);
+    return away();
+  });
+  const ClimbMetrics m = climb_metrics(s, holds, 2, MetricsOptions{});
+  EXPECT_EQ(m.hold_sequence[0], (std::vector<int>{2, 1, 3}));
+  EXPECT_EQ(m.hold_sequence[1], (std::vector<int>{2, 4, 1}));
+  EXPECT_EQ(m.downward_regrasps, 2);
+}
+
+TEST(ClimbMetrics, ClimbTimeIsTheFirstCrossing) {
+  const std::vector<HoldPoint> holds{{0, 0.0, 0.0}};
+  // Waist rises 0.01 per sample up to sample 60, falls back, rises again.
+  const auto waist = [](int i) {
+    if (i <= 60) return 0.01 * i;
+    if (i <= 80) return 0.6 - 0.01 * (i - 60);
+    return 0.4 + 0.02 * (i - 80);
+  };
+  const auto s = history(100, 1, [](int, int) { return away(); }, waist);
+  MetricsOptions o;
+  o.goal_height = 0.495;  // first reached at sample 50 (0.50), again at 85 (0.50)
+  const ClimbMetrics m = climb_metrics(s, holds, 1, o);
+  EXPECT_TRUE(m.climbed);
+  EXPECT_NEAR(m.climb_time, 0.5, 1e-12);
+  EXPECT_NEAR(m.best_height, 0.78, 1e-12);  // sample 99: 0.4 + 0.38
+
+  o.goal_height = 1.0;
+  const ClimbMetrics fail = climb_metrics(s, holds, 1, o);
+  EXPECT_FALSE(fail.climbed);
+  EXPECT_TRUE(std::isnan(fail.climb_time));
+  EXPECT_NEAR(fail.best_height, 0.78, 1e-12);
+
+  const ClimbMetrics no_goal = climb_metrics(s, holds, 1, MetricsOptions{});  // goal NaN
+  EXPECT_FALSE(no_goal.climbed);
+}
+
+TEST(ClimbMetrics, EmptyAndSingleSampleHistoriesAreDefined) {
+  const std::vector<HoldPoint> holds{{0, 0.0, 0.0}, {1, 1.0, 0.0}};
+  MetricsOptions o;
+  o.goal_height = 0.5;
+  const ClimbMetrics e = climb_metrics({}, holds, 4, o);
+  EXPECT_FALSE(e.climbed);
+  EXPECT_TRUE(std::isnan(e.climb_time));
+  EXPECT_TRUE(std::isnan(e.best_height));
+  EXPECT_EQ(e.duration, 0.0);
+  EXPECT_TRUE(e.grasps.empty());
+  ASSERT_EQ(e.hold_sequence.size(), 4u);
+  for (const auto& seq : e.hold_sequence) EXPECT_TRUE(seq.empty());
+  EXPECT_EQ(e.support_min, 0);
+  EXPECT_EQ(e.share_support_ge2, 0.0);
+  EXPECT_EQ(e.share_support_ge3, 0.0);
+  EXPECT_EQ(e.downward_regrasps, 0);
+  EXPECT_EQ(e.max_limbs_in_flight, 0);
+
+  // No holds at all, no tips at all.
+  EXPECT_EQ(climb_metrics(history(10, 2, [](int, int) { return std::pair<double, double>{0, 0}; }), {}, 2, o)
+                .support_min,
+            0);
+  const ClimbMetrics no_tips = climb_metrics(history(10, 0, [](int, int) { return away(); }), holds, 0, o);
+  EXPECT_EQ(no_tips.support_min, 0);
+  EXPECT_EQ(no_tips.max_limbs_in_flight, 0);
+
+  // A single sample has zero duration: no grasp, shares by sample count.
+  const std::vector<ClimbSample> one{{2.0, {0.0, 0.0, 1.0, 0.0}, 0.7}};
+  const ClimbMetrics s1 = climb_metrics(one, holds, 2, o);
+  EXPECT_TRUE(s1.climbed);
+  EXPECT_EQ(s1.climb_time, 2.0);
+  EXPECT_EQ(s1.best_height, 0.7);
+  EXPECT_EQ(s1.duration, 0.0);
+  EXPECT_TRUE(s1.grasps.empty());
+  EXPECT_EQ(s1.support_min, 2);
+  EXPECT_EQ(s1.share_support_ge2, 1.0);
+  EXPECT_EQ(s1.share_support_ge3, 0.0);
+}
+
+TEST(ClimbMetrics, InvalidInputThrows) {
+  const std::vector<HoldPoint> holds{{0, 0.0, 0.0}};
+  const std::vector<ClimbSample> bad_size{{0.0, {0.0, 0.0, 0.0}, 0.0}};
+  EXPECT_THROW(climb_metrics(bad_size, holds, 2, MetricsOptions{}), std::invalid_argument);
+  EXPECT_THROW(climb_metrics({}, holds, -1, MetricsOptions{}), std::invalid_argument);
+  const std::vector<ClimbSample> backwards{{1.0, {0.0, 0.0}, 0.0}, {0.5, {0.0, 0.0}, 0.0}};
+  EXPECT_THROW(climb_metrics(backwards, holds, 1, MetricsOptions{}), std::invalid_argument);
+  const std::vector<ClimbSample> nan_time{{std::nan(""), {0.0, 0.0}, 0.0}};
+  EXPECT_THROW(climb_metrics(nan_time, holds, 1, MetricsOptions{}), std::invalid_argument);
+  MetricsOptions neg;
+  neg.r_grasp = -0.1;
+  EXPECT_THROW(climb_metrics({}, holds, 1, neg), std::invalid_argument);
+  // A NaN tip holds nothing (no throw).
+  const std::vector<ClimbSample> nan_tip{{0.0, {std::nan(""), 0.0}, 0.0}, {1.0, {std::nan(""), 0.0}, 0.0}};
+  EXPECT_EQ(climb_metrics(nan_tip, holds, 1, MetricsOptions{}).support_min, 0);
+}
+
+TEST(ClimbMetrics, SolveTimeStatsOddAndEvenCounts) {
+  const SolveTimeStats odd = solve_time_stats({0.003, 0.001, 0.002}, 0.01);
+  EXPECT_EQ(odd.count, 3);
+  EXPECT_NEAR(odd.mean, 2.0, 1e-12);
+  EXPECT_NEAR(odd.median, 2.0, 1e-12);
+  EXPECT_NEAR(odd.max, 3.0, 1e-12);
+  EXPECT_NEAR(odd.p95, 2.9, 1e-12);  // h = 0.95 * 2 = 1.9 -> 2 + 0.9 (3 - 2)
+  EXPECT_NEAR(odd.realtime_factor, 5.0, 1e-12);
+  EXPECT_NEAR(odd.realtime_factor_p95, 10.0 / 2.9, 1e-12);
+
+  const SolveTimeStats even = solve_time_stats({0.004, 0.001, 0.003, 0.002}, 0.01);
+  EXPECT_NEAR(even.median, 2.5, 1e-12);
+  EXPECT_NEAR(even.mean, 2.5, 1e-12);
+  EXPECT_NEAR(even.realtime_factor, 4.0, 1e-12);
+}
+
+TEST(ClimbMetrics, SolveTimeStatsP95ByLinearInterpolation) {
+  std::vector<double> ten, twentyone;
+  for (int i = 1; i <= 10; ++i) ten.push_back(i * 1e-3);
+  for (int i = 21; i >= 1; --i) twentyone.push_back(i * 1e-3);
+  // n = 10: h = 0.95 * 9 = 8.55 -> 9 + 0.55 (10 - 9).
+  EXPECT_NEAR(solve_time_stats(ten, 0.01).p95, 9.55, 1e-12);
+  EXPECT_NEAR(solve_time_stats(ten, 0.01).median, 5.5, 1e-12);
+  // n = 21: h = 19 exactly -> the 20th smallest.
+  const SolveTimeStats s21 = solve_time_stats(twentyone, 0.01);
+  EXPECT_NEAR(s21.p95, 20.0, 1e-12);
+  EXPECT_NEAR(s21.median, 11.0, 1e-12);
+  EXPECT_NEAR(s21.max, 21.0, 1e-12);
+  EXPECT_NEAR(s21.mean, 11.0, 1e-12);
+  // quantile_linear agrees.
+  EXPECT_NEAR(quantile_linear(ten, 0.95), 9.55e-3, 1e-15);
+  EXPECT_NEAR(quantile_linear(ten, 0.5), 5.5e-3, 1e-15);
+  EXPECT_DOUBLE_EQ(quantile_linear(ten, 0.0), 1e-3);
+  EXPECT_DOUBLE_EQ(quantile_linear(ten, 1.0), 10e-3);
+  // One value: every statistic is that value.
+  const SolveTimeStats one = solve_time_stats({0.004}, 0.01);
+  EXPECT_NEAR(one.p95, 4.0, 1e-12);
+  EXPECT_NEAR(one.median, 4.0, 1e-12);
+}
+
+TEST(ClimbMetrics, SolveTimeStatsEdgeCases) {
+  const SolveTimeStats e = solve_time_stats({}, 0.01);
+  EXPECT_EQ(e.count, 0);
+  EXPECT_TRUE(std::isnan(e.mean));
+  EXPECT_TRUE(std::isnan(e.median));
+  EXPECT_TRUE(std::isnan(e.p95));
+  EXPECT_TRUE(std::isnan(e.max));
+  EXPECT_TRUE(std::isnan(e.realtime_factor));
+  EXPECT_TRUE(std::isnan(quantile_linear({}, 0.5)));
+  const SolveTimeStats zero = solve_time_stats({0.0, 0.0}, 0.01);
+  EXPECT_TRUE(std::isinf(zero.realtime_factor));
+  EXPECT_THROW(solve_time_stats({-1e-3}, 0.01), std::invalid_argument);
+  EXPECT_THROW(solve_time_stats({std::nan("")}, 0.01), std::invalid_argument);
+  EXPECT_THROW(solve_time_stats({1e-3}, 0.0), std::invalid_argument);
+  EXPECT_THROW(quantile_linear({1.0}, 1.5), std::invalid_argument);
+}
+
+}  // namespace
