@@ -1,5 +1,6 @@
 #include "solver/closed_loop.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -21,7 +22,24 @@ namespace {
 class Arbitration {
 public:
     Arbitration(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o)
-        : m_(m), wall_(wall), o_(o), own_(m.ntips, -1), near_count_(m.ntips, 0), near_hold_(m.ntips, -1) {}
+        : m_(m), wall_(wall), o_(o), own_(m.ntips, -1), near_count_(m.ntips, 0), near_hold_(m.ntips, -1),
+          root_link_(m.ntips, -1), reach_(m.ntips, 0.0), points_(2 * (m.nlinks + 1)) {
+        // A limb is the chain of links from its tip up to the first link shared with
+        // another limb (the torso for an arm, the pelvis for a leg); its root is
+        // where that chain starts and its reach the chain's length.
+        std::vector<int> children(m.nlinks, 0);
+        for (int i = 0; i < m.nlinks; ++i)
+            if (m.link_parent[i] >= 0) ++children[m.link_parent[i]];
+        for (int k = 0; k < m.ntips; ++k) {
+            int link = m.tip_link[k];
+            reach_[k] = m.link_length[link];
+            while (m.link_parent[link] >= 0 && children[m.link_parent[link]] == 1) {
+                link = m.link_parent[link];
+                reach_[k] += m.link_length[link];
+            }
+            root_link_[k] = m.link_parent[link];  // -1: the limb hangs off the waist
+        }
+    }
 
     // Each limb starts attached to the hold nearest its tip.
     void start(const double* tips) {
@@ -30,10 +48,11 @@ public:
 
     // Decide fields and weights for this update; writes the hold masks and the
     // Sm/Smf blocks of p.
-    void update(double t, const double* tips, double waist_y, const double* qh, std::vector<double>& holds,
-                std::vector<double>& p) {
-        detect_grasp(t, tips);
-        if (flying_ < 0) choose_limb(t, tips, qh);
+    void update(double t, const double* x, const double* tips, double waist_y, const double* qh,
+                std::vector<double>& holds, std::vector<double>& p) {
+        m_.link_points(x, points_.data());
+        detect_grasp(t, tips, waist_y);
+        if (flying_ < 0) choose_limb(t, tips, waist_y, qh);
         for (std::size_t j = 0; j < wall_.size(); ++j) {
             unsigned mask = 0;
             for (int k = 0; k < m_.ntips; ++k)
@@ -60,6 +79,16 @@ private:
     int left_ = -1;                // the hold it left
     double since_ = 0.0;           // when it was designated
     int fallback_ = -1;            // after the timeout: the one hold it may take
+    std::vector<int> root_link_;   // per limb: the link its chain hangs off (-1 = waist)
+    std::vector<double> reach_;    // per limb: length of its chain
+    std::vector<double> points_;   // link_points of the current state
+
+    // Within reach_fraction of the limb's length from its root, in the current pose.
+    bool reachable(int k, int j) const {
+        const int r = root_link_[k] + 1;  // index into link_points: 0 = waist
+        const double d = std::hypot(wall_[j].x - points_[2 * r], wall_[j].y - points_[2 * r + 1]);
+        return d <= o_.reach_fraction * reach_[k];
+    }
 
     static bool is_foot(const climb_model& m, int k) {
         // Tips whose link chain starts at a link pointing down in the nominal pose
@@ -99,12 +128,12 @@ private:
         (void)tips;
         const bool above = wall_[j].y > wall_[left_].y + 1e-9;
         const bool foot_ok = !is_foot(m_, k) || wall_[j].y < waist_y;
-        return j != left_ && above && foot_ok && free_hold(j, k);
+        return j != left_ && above && foot_ok && free_hold(j, k) && reachable(k, j);
     }
 
     // A grasp: the designated limb within r_grasp of a hold of its field other than
     // the one it left, for t_grasp_min.
-    void detect_grasp(double t, const double* tips) {
+    void detect_grasp(double t, const double* tips, double waist_y) {
         if (flying_ < 0) return;
         const int k = flying_;
         const int j = nearest(k, tips, o_.metrics.r_grasp, -1);
@@ -123,7 +152,9 @@ private:
             double best_d = o_.near_hold;
             for (std::size_t i = 0; i < wall_.size(); ++i) {
                 const int h = static_cast<int>(i);
-                if (h == left_ || wall_[i].y <= wall_[left_].y || !free_hold(h, k) || !((wall_[i].mask >> k) & 1u)) continue;
+                if (h == left_ || wall_[i].y <= wall_[left_].y || !free_hold(h, k) || !((wall_[i].mask >> k) & 1u))
+                    continue;
+                if (is_foot(m_, k) && wall_[i].y >= waist_y) continue;
                 const double d = distance(k, tips, h);
                 if (d <= best_d) {
                     best_d = d;
@@ -135,10 +166,26 @@ private:
     }
 
     // Designate the holding limb with the largest Qh; only limbs at their own hold count.
-    void choose_limb(double t, const double* tips, const double* qh) {
+    bool has_candidate(int k, const double* tips, double waist_y) {
+        const int saved_flying = flying_, saved_left = left_;
+        const double saved_since = since_;
+        flying_ = k;  // ask visible() as if k were let go now
+        left_ = own_[k];
+        since_ = std::numeric_limits<double>::infinity();
+        bool any = false;
+        for (std::size_t j = 0; j < wall_.size() && !any; ++j)
+            any = ((wall_[j].mask >> k) & 1u) && visible(k, static_cast<int>(j), 0.0, tips, waist_y);
+        flying_ = saved_flying;
+        left_ = saved_left;
+        since_ = saved_since;
+        return any;
+    }
+
+    void choose_limb(double t, const double* tips, double waist_y, const double* qh) {
         int best = -1;
         for (int k = 0; k < m_.ntips; ++k) {
             if (own_[k] < 0 || distance(k, tips, own_[k]) > o_.metrics.r_grasp) continue;
+            if (!has_candidate(k, tips, waist_y)) continue;
             if (best < 0 || qh[k] > qh[best] || (qh[k] == qh[best] && tips[2 * k + 1] < tips[2 * best + 1])) best = k;
         }
         // Every limb must be holding before one may go (none is still returning).
@@ -153,6 +200,35 @@ private:
         near_hold_[best] = -1;
     }
 };
+
+// The nominal pose moved, in the least-squares sense, so that every tip sits on
+// its start hold (spec section 2): Gauss-Newton on |tips(x) - holds|^2 with a
+// small pull towards the nominal pose, which keeps the redundant joints put.
+std::vector<double> start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start) {
+    const int nt = m.ntips, nq = m.nq;
+    std::vector<double> x(m.x_nominal, m.x_nominal + m.nx), tips(2 * nt), J(2 * nt * m.nx);
+    const Eigen::Map<const Eigen::VectorXd> nominal(m.x_nominal, nq);
+    // Levenberg-Marquardt damping: the tips fix 8 of 12 coordinates, and plain
+    // Gauss-Newton takes radian-sized steps along the other 4.
+    const double pull = 1e-3, damping = 1e-2;
+    for (int it = 0; it < 100; ++it) {
+        m.tips(x.data(), tips.data());
+        m.tips_jac(x.data(), J.data());
+        Eigen::VectorXd r(2 * nt);
+        for (int k = 0; k < nt; ++k) {
+            r[2 * k] = tips[2 * k] - wall[start[k]].x;
+            r[2 * k + 1] = tips[2 * k + 1] - wall[start[k]].y;
+        }
+        const Eigen::MatrixXd Jq = Eigen::Map<const Eigen::MatrixXd>(J.data(), 2 * nt, m.nx).leftCols(nq);
+        Eigen::Map<Eigen::VectorXd> q(x.data(), nq);
+        const Eigen::MatrixXd H = Jq.transpose() * Jq + (pull + damping) * Eigen::MatrixXd::Identity(nq, nq);
+        const Eigen::VectorXd step = -H.ldlt().solve(Jq.transpose() * r + pull * (q - nominal));
+        q += step;
+        for (int i = 0; i < nq; ++i) x[i] = std::clamp(x[i], m.x_lower[i], m.x_upper[i]);
+        if (step.lpNorm<Eigen::Infinity>() < 1e-12) break;
+    }
+    return x;
+}
 
 }  // namespace
 
@@ -175,7 +251,8 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     for (int i = 0; i < nu; ++i) ocp.p[m.p_su + i] = o.Su;
     for (const WallHold& h : wall) ocp.holds.insert(ocp.holds.end(), {h.x, h.y, h.s, static_cast<double>(h.mask)});
 
-    std::vector<double> x(m.x_nominal, m.x_nominal + nx);
+    std::vector<double> x = o.start_holds.empty() ? std::vector<double>(m.x_nominal, m.x_nominal + nx)
+                                                  : start_pose(m, wall, o.start_holds);
     if (o.start_perturbation > 0) {
         std::mt19937_64 rng(o.seed);
         std::uniform_real_distribution<double> d(-o.start_perturbation, o.start_perturbation);
@@ -188,7 +265,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     std::vector<double> qh(nt + 1, 0.0);
     if (o.release == Release::Arbitrated) {
         arbitration.start(tips.data());
-        arbitration.update(0.0, tips.data(), x[m.nlinks + 1], qh.data(), ocp.holds, ocp.p);
+        arbitration.update(0.0, x.data(), tips.data(), x[m.nlinks + 1], qh.data(), ocp.holds, ocp.p);
     }
 
     // A converged solve before the first update (spec section 7: without it RTI
@@ -214,7 +291,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
 
         for (int k = 0; k <= nt; ++k) ocp.p[m.p_qh + k] = qh[k];
         if (o.release == Release::Arbitrated)
-            arbitration.update(t, tips.data(), x[m.nlinks + 1], qh.data(), ocp.holds, ocp.p);
+            arbitration.update(t, x.data(), tips.data(), x[m.nlinks + 1], qh.data(), ocp.holds, ocp.p);
 
         const SolveStats st = solver->solve(ocp, x.data());
         ++r.updates;
