@@ -53,6 +53,10 @@ public:
         m_.link_points(x, points_.data());
         detect_grasp(t, tips, waist_y);
         if (flying_ < 0) choose_limb(t, tips, waist_y, qh);
+        // A moving limb whose field has emptied (the waist moved, a hold was taken)
+        // would be pulled by nothing but its speed reward: it settles at once.
+        if (flying_ >= 0 && t - since_ < o_.regrasp_timeout && !has_candidate(flying_, tips, waist_y))
+            since_ = t - o_.regrasp_timeout;
         for (std::size_t j = 0; j < wall_.size(); ++j) {
             unsigned mask = 0;
             for (int k = 0; k < m_.ntips; ++k)
@@ -60,9 +64,14 @@ public:
             holds[j * CLIMB_HOLD_STRIDE + 3] = static_cast<double>(mask & wall_[j].mask);
         }
         for (int k = 0; k < m_.ntips; ++k) {
-            const double w = k == flying_ ? 1.0 : o_.holding_weight;
+            // Only a limb that is looking for a higher hold is free of the holding
+            // weight and rewarded for rising; one that settles after its timeout is
+            // held like the others (it may have to go back down).
+            const bool searching = k == flying_ && t - since_ < o_.regrasp_timeout;
+            const double w = searching ? 1.0 : o_.holding_weight;
             p[m_.p_sm + k] = o_.Sm * w;
             p[m_.p_smf + k] = o_.Smf * w;
+            p[m_.p_sh + k] = k == flying_ && !searching ? 0.0 : o_.Sh;
         }
     }
 
