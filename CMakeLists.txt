@@ -32,6 +32,7 @@ add_subdirectory(solver)
 # The hand-written Eigen model: ground truth for the tests, the competitor in benchmarks.
 add_subdirectory(tests/reference)
 add_subdirectory(codegen/bench)
+add_subdirectory(solver/bench)
 
 include(CTest)
 if(BUILD_TESTING)

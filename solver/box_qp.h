@@ -64,6 +64,14 @@ public:
                 r_[k] = qp.r[k];
             }
         }
+        // A convex QP whose unconstrained optimum lies inside every box is solved by
+        // that optimum, multipliers zero: one Riccati pass (most hold-phase updates).
+        if (qp.solve(dx0) && inside_boxes()) {
+            iterations = 1;
+            for (auto* z : {&zu_lower, &zu_upper}) for (auto& v : *z) v.setZero();
+            for (auto* z : {&zx_lower, &zx_upper}) for (auto& v : *z) v.setZero();
+            return true;
+        }
         // Start strictly inside every box, multipliers at one.
         for (int k = 0; k < N; ++k) init(du_[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k]);
         for (int k = 1; k <= N; ++k) init(dx_[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k]);
@@ -191,6 +199,17 @@ private:
             step = std::max(step, std::fabs(alpha_p * dd));
         }
         return step;
+    }
+
+    bool inside_boxes() const {
+        const int N = qp.horizon();
+        for (int k = 0; k < N; ++k)
+            if ((qp.du[k].array() < du_lower[k].array()).any() || (qp.du[k].array() > du_upper[k].array()).any())
+                return false;
+        for (int k = 1; k <= N; ++k)
+            if ((qp.dx[k].array() < dx_lower[k].array()).any() || (qp.dx[k].array() > dx_upper[k].array()).any())
+                return false;
+        return true;
     }
 
     int bound_count() const {

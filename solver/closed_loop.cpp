@@ -249,6 +249,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     ocp.stages = o.stages;
     ocp.horizon = o.horizon;
     ocp.hessian = o.hessian;
+    ocp.integrator = o.integrator;
     ocp.u_lower.assign(nu, -o.u_bound);
     ocp.u_upper.assign(nu, o.u_bound);
     ocp.p[m.p_sigma] = o.sigma;

@@ -37,6 +37,7 @@ struct ClimbOptions {
     double sigma = 100.0;
     double u_bound = 2.0;
     Hessian hessian = Hessian::TipSpace;
+    Integrator integrator = Integrator::Discrete;
     // Weights (spec section 7's tuned values for the grid wall).
     double Sm = 1.0, Smf = 1.0, Sh = 10.0, Su = 1.0;
     // Arbitration (section 8).

@@ -32,7 +32,8 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
     }
     // S = d(x(tau), u)/dz = [[A, B], [0, I]]; its constant part is set once per call.
     MatMap S(S_.data(), nz, nz);
-    if (derivatives) {
+    const bool kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && nu == nx;
+    if (derivatives && !kinematic) {
         S.setZero();
         S.bottomRightCorner(nu, nu).setIdentity();
     }
@@ -52,6 +53,30 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
         else
             m_.stage_cost_hess(x_.data(), u, d.p, d.holds, d.n_holds, &l, g_.data(), H_.data());
         out.cost += weight[i] * l;
+        if (kinematic) {
+            // x(tau) = x + tau u: S = [[I, tau I], [0, I]], so S'HS and S'g are block
+            // sums, O(nz^2) instead of two dense nz^3 products.
+            const double t = tau[i], w = weight[i];
+            const CMatMap H(H_.data(), nz, nz);
+            MatMap out_H(out.hess.data(), nz, nz);
+            const auto Hxx = H.topLeftCorner(nx, nx);
+            const auto Hxu = H.topRightCorner(nx, nu);
+            out_H.topLeftCorner(nx, nx) += w * Hxx;
+            out_H.topRightCorner(nx, nu) += w * (t * Hxx + Hxu);
+            out_H.bottomLeftCorner(nu, nx) += w * (t * Hxx + Hxu).transpose();
+            out_H.bottomRightCorner(nu, nu) +=
+                w * (t * t * Hxx + t * (Hxu + Hxu.transpose()) + H.bottomRightCorner(nu, nu));
+            for (int j = 0; j < nx; ++j) {
+                out.grad[j] += w * g_[j];
+                out.grad[nx + j] += w * (t * g_[j] + g_[nx + j]);
+            }
+            if (i == 2) {
+                std::copy(x_.begin(), x_.end(), out.x_next.begin());
+                std::copy(A_.begin(), A_.end(), out.A.begin());
+                std::copy(B_.begin(), B_.end(), out.B.begin());
+            }
+            continue;
+        }
         S.topLeftCorner(nx, nx) = CMatMap(A_.data(), nx, nx);
         S.topRightCorner(nx, nu) = CMatMap(B_.data(), nx, nu);
         const CMatMap H(H_.data(), nz, nz);

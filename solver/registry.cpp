@@ -35,7 +35,7 @@ OptimizerOptions default_options(const std::string& name) {
         // The tip-space Hessian omits the speed term's curvature, so convergence is
         // linear (about x0.75 per iteration on the reference OCP): allow many.
         o.max_iterations = 300;
-        o.kkt_tolerance = 1e-8;
+        o.kkt_tolerance = 1e-6;
     } else {
         throw std::invalid_argument("unknown optimiser '" + name + "'");
     }

@@ -105,33 +105,28 @@ Riccati<NX, NU>::Riccati(int N)
 
 template <int NX, int NU>
 bool Riccati<NX, NU>::solve(const VecX& dx0) {
+  // Products of fixed-size matrices this small are fastest coefficient-wise
+  // (lazyProduct): Eigen's default sends them through its blocked GEMM kernel.
   P[N_] = Q[N_];
   p[N_] = q[N_];
   for (int k = N_ - 1; k >= 0; --k) {
     const MatXX& Pn = P[k + 1];
-    const MatXU PB = Pn * B[k];
+    const MatXU PB = Pn.lazyProduct(B[k]);
     const VecX Pbp = Pn * b[k] + p[k + 1];
-    MatUU H = R[k];
-    H.noalias() += B[k].transpose() * PB;
+    MatUU H = R[k] + B[k].transpose().lazyProduct(PB);
     H.diagonal().array() += regularisation;
-    MatUX G = S[k];
-    G.noalias() += PB.transpose() * A[k];
-    VecU h = r[k];
-    h.noalias() += B[k].transpose() * Pbp;
+    const MatUX G = S[k] + PB.transpose().lazyProduct(A[k]);
+    const VecU h = r[k] + B[k].transpose() * Pbp;
 
     llt_.compute(H);
     if (llt_.info() != Eigen::Success) return false;
     K[k] = -llt_.solve(G);
     kff[k] = -llt_.solve(h);
 
-    MatXX Pk = Q[k];
-    Pk.noalias() += A[k].transpose() * Pn * A[k];
-    Pk.noalias() += G.transpose() * K[k];
+    const MatXX PA = Pn.lazyProduct(A[k]);
+    const MatXX Pk = Q[k] + A[k].transpose().lazyProduct(PA) + G.transpose().lazyProduct(K[k]);
     P[k] = 0.5 * (Pk + Pk.transpose());
-    VecX pk = q[k];
-    pk.noalias() += A[k].transpose() * Pbp;
-    pk.noalias() += G.transpose() * kff[k];
-    p[k] = pk;
+    p[k] = q[k] + A[k].transpose() * Pbp + G.transpose() * kff[k];
   }
 
   dx[0] = dx0;
