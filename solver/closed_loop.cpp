@@ -55,12 +55,12 @@ public:
         if (flying_ < 0) choose_limb(t, tips, waist_y, qh);
         // A moving limb whose field has emptied (the waist moved, a hold was taken)
         // would be pulled by nothing but its speed reward: it settles at once.
-        if (flying_ >= 0 && t - since_ < o_.regrasp_timeout && !has_candidate(flying_, tips, waist_y))
+        if (flying_ >= 0 && t - since_ < o_.regrasp_timeout && !has_candidate(flying_, waist_y))
             since_ = t - o_.regrasp_timeout;
         for (std::size_t j = 0; j < wall_.size(); ++j) {
             unsigned mask = 0;
             for (int k = 0; k < m_.ntips; ++k)
-                if (visible(k, static_cast<int>(j), t, tips, waist_y)) mask |= 1u << k;
+                if (visible(k, static_cast<int>(j), t, waist_y)) mask |= 1u << k;
             holds[j * CLIMB_HOLD_STRIDE + 3] = static_cast<double>(mask & wall_[j].mask);
         }
         for (int k = 0; k < m_.ntips; ++k) {
@@ -131,13 +131,18 @@ private:
         return true;
     }
 
-    bool visible(int k, int j, double t, const double* tips, double waist_y) const {
+    // A hold limb k may reach for when it lets go of hold `left`.
+    bool candidate(int k, int j, int left, double waist_y) const {
+        const bool above = wall_[j].y > wall_[left].y + 1e-9;
+        const bool foot_ok = !is_foot(m_, k) || wall_[j].y < waist_y;
+        return j != left && above && foot_ok && free_hold(j, k) && reachable(k, j);
+    }
+
+    // Whether hold j is in limb k's field now.
+    bool visible(int k, int j, double t, double waist_y) const {
         if (k != flying_) return own_[k] == j;
         if (t - since_ >= o_.regrasp_timeout) return j == (fallback_ >= 0 ? fallback_ : left_);
-        (void)tips;
-        const bool above = wall_[j].y > wall_[left_].y + 1e-9;
-        const bool foot_ok = !is_foot(m_, k) || wall_[j].y < waist_y;
-        return j != left_ && above && foot_ok && free_hold(j, k) && reachable(k, j);
+        return candidate(k, j, left_, waist_y);
     }
 
     // A grasp: the designated limb within r_grasp of a hold of its field other than
@@ -175,26 +180,17 @@ private:
     }
 
     // Designate the holding limb with the largest Qh; only limbs at their own hold count.
-    bool has_candidate(int k, const double* tips, double waist_y) {
-        const int saved_flying = flying_, saved_left = left_;
-        const double saved_since = since_;
-        flying_ = k;  // ask visible() as if k were let go now
-        left_ = own_[k];
-        since_ = std::numeric_limits<double>::infinity();
-        bool any = false;
-        for (std::size_t j = 0; j < wall_.size() && !any; ++j)
-            any = ((wall_[j].mask >> k) & 1u) && visible(k, static_cast<int>(j), 0.0, tips, waist_y);
-        flying_ = saved_flying;
-        left_ = saved_left;
-        since_ = saved_since;
-        return any;
+    bool has_candidate(int k, double waist_y) const {
+        for (std::size_t j = 0; j < wall_.size(); ++j)
+            if (((wall_[j].mask >> k) & 1u) && candidate(k, static_cast<int>(j), own_[k], waist_y)) return true;
+        return false;
     }
 
     void choose_limb(double t, const double* tips, double waist_y, const double* qh) {
         int best = -1;
         for (int k = 0; k < m_.ntips; ++k) {
             if (own_[k] < 0 || distance(k, tips, own_[k]) > o_.metrics.r_grasp) continue;
-            if (!has_candidate(k, tips, waist_y)) continue;
+            if (!has_candidate(k, waist_y)) continue;
             if (best < 0 || qh[k] > qh[best] || (qh[k] == qh[best] && tips[2 * k + 1] < tips[2 * best + 1])) best = k;
         }
         // Every limb must be holding before one may go (none is still returning).
@@ -281,9 +277,13 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     // A converged solve before the first update (spec section 7: without it RTI
     // leaves the reference at once), handed to the closed-loop optimiser.
     auto solver = make_optimizer(o.optimizer, m, o.stages);
+    // It always predicts with the discrete integrator: a start is a start, and with
+    // CVODES a converged solve costs minutes.
     {
         auto start = make_optimizer("sqp", m, o.stages);
-        start->solve(ocp, x.data());
+        Ocp start_ocp = ocp;
+        start_ocp.integrator = Integrator::Discrete;
+        start->solve(start_ocp, x.data());
         solver->set_guess(start->states(), start->inputs());
     }
 

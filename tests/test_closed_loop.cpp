@@ -61,3 +61,20 @@ TEST(ClosedLoop, FailingSolverIsReportedAndTheRunEnds) {
     EXPECT_FALSE(r.metrics.climbed);
     EXPECT_NEAR(r.metrics.best_height, m->x_nominal[m->nlinks + 1], 1e-12) << "with no plan the robot stays";
 }
+
+// The default rule climbs the grid wall one limb at a time. (The full hold-by-hold
+// bar of issue 3, no instant with fewer than two limbs holding and no downward
+// regrasp, is not met yet: see the README.)
+TEST(ClosedLoop, ArbitratedRuleClimbsTheGridWallWithThreeLimbsHolding) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    ClimbOptions o;
+    o.dt_ctrl = 0.05;
+    ASSERT_EQ(o.release, Release::Arbitrated);
+    const ClimbResult r = climb::solver::climb(*m, grid_wall(), o);
+    EXPECT_EQ(r.solver_failures, 0);
+    EXPECT_TRUE(r.metrics.climbed) << "best height " << r.metrics.best_height;
+    EXPECT_GE(r.metrics.share_support_ge3, 0.85);
+    EXPECT_GE(r.metrics.share_support_ge2, 0.95);
+    for (const auto& seq : r.metrics.hold_sequence) EXPECT_GE(seq.size(), 4u) << "every limb climbs hold by hold";
+}

@@ -100,8 +100,9 @@ int main(int argc, char** argv) {
     print(rows.back());
     rows.push_back(measure(*m, "rti", Integrator::Cvodes, 20, 70, std::min(seconds, quick ? 0.05 : 0.3), dt));
     print(rows.back());
-    rows.push_back(measure(*m, "sqp", Integrator::Cvodes, 20, 70, std::min(seconds, quick ? 0.02 : 0.1), dt));
-    print(rows.back());
+    // sqp with cvodes is not measured: one converged solve (hundreds of iterations,
+    // 20 CVODES stages each plus line searches) takes minutes with Debian's SUNDIALS.
+    std::printf("%-6s %-9s %6d %6d %10s   (not measured: a converged solve takes minutes)\n", "sqp", "cvodes", 20, 70, "-");
 
     std::printf("\nrti: growth with the number of stages (70 holds) and of holds (20 stages)\n");
     std::vector<double> xs, ys;
