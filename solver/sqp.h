@@ -135,17 +135,21 @@ private:
         cvodes_->stage(data_, xk, uk, ocp.hessian, out);  // always with derivatives
     }
 
-    // Stage linearisations at the iterate; returns J there.
-    double linearise(const Ocp& ocp) {
+    // J at the trajectories (X, U), every stage's result into `stages`; with
+    // derivatives, the stage linearisations and the terminal gradient and Hessian too.
+    double objective(const Ocp& ocp, std::vector<double>& X, std::vector<double>& U, bool derivatives,
+                     std::vector<StageResult>& stages) {
         double J = 0.0;
         for (int k = 0; k < N_; ++k) {
-            integrate(ocp, x(X_, k), u(U_, k), true, stage_[k]);
-            J += stage_[k].cost;
+            integrate(ocp, x(X, k), u(U, k), derivatives, stages[k]);
+            J += stages[k].cost;
         }
         double phi;
-        terminal_cost(data_, x(X_, N_), ocp.hessian, true, phi, gN_, HN_);
+        terminal_cost(data_, x(X, N_), ocp.hessian, derivatives, phi, gN_, HN_);
         return J + phi;
     }
+
+    double linearise(const Ocp& ocp) { return objective(ocp, X_, U_, true, stage_); }
 
     double defect_norm1(std::vector<double>& X, const std::vector<StageResult>& st) const {
         double c = 0.0;
@@ -240,14 +244,7 @@ private:
                 for (int i = 0; i < NX; ++i) Xt_[k * NX + i] = X_[k * NX + i] + alpha * P.dx[k][i];
             for (int k = 0; k < N_; ++k)
                 for (int i = 0; i < NU; ++i) Ut_[k * NU + i] = U_[k * NU + i] + alpha * P.du[k][i];
-            double J = 0.0;
-            for (int k = 0; k < N_; ++k) {
-                integrate(ocp, x(Xt_, k), u(Ut_, k), false, trial_[k]);
-                J += trial_[k].cost;
-            }
-            double phi;
-            terminal_cost(data_, x(Xt_, N_), ocp.hessian, false, phi, gN_, HN_);
-            const double merit = J + phi + mu_ * defect_norm1(Xt_, trial_);
+            const double merit = objective(ocp, Xt_, Ut_, false, trial_) + mu_ * defect_norm1(Xt_, trial_);
             // Armijo, with room for rounding: near the optimum the predicted decrease is
             // below what the cost (hundreds) can resolve, and a step must still be taken.
             const double rounding = 1e-12 * std::fabs(merit0);
