@@ -62,6 +62,11 @@ class Riccati {
   // Added to the diagonal of every H_k (default 0).
   double regularisation = 0.0;
 
+  // xdot = u with u held over each stage: A_k = I, B_k = h I exactly. Set both and
+  // the recursion skips A and B (NX == NU only): no A'PA, PB is h P.
+  bool kinematic = false;
+  double h = 0.0;
+
   // Solution (outputs): dx, lambda have N+1 entries; du has N.
   Array<VecX> dx;
   Array<VecU> du;
@@ -80,6 +85,8 @@ class Riccati {
   bool solve(const VecX& dx0);
 
  private:
+  bool solve_kinematic(const VecX& dx0);
+
   int N_;
   Eigen::LLT<MatUU> llt_;
 };
@@ -109,6 +116,9 @@ bool Riccati<NX, NU>::solve(const VecX& dx0) {
   // (lazyProduct): Eigen's default sends them through its blocked GEMM kernel.
   P[N_] = Q[N_];
   p[N_] = q[N_];
+  if constexpr (NX == NU) {
+    if (kinematic) return solve_kinematic(dx0);
+  }
   for (int k = N_ - 1; k >= 0; --k) {
     const MatXX& Pn = P[k + 1];
     const MatXU PB = Pn.lazyProduct(B[k]);
@@ -140,6 +150,37 @@ bool Riccati<NX, NU>::solve(const VecX& dx0) {
 }
 
 // Sizes instantiated once in riccati.cpp (others are instantiated where used).
+template <int NX, int NU>
+bool Riccati<NX, NU>::solve_kinematic(const VecX& dx0) {
+  if constexpr (NX != NU) {
+    return false;  // unreachable: solve() calls this only when NX == NU
+  } else {
+  for (int k = N_ - 1; k >= 0; --k) {
+    const MatXX& Pn = P[k + 1];
+    const VecX Pbp = Pn * b[k] + p[k + 1];
+    MatUU H = R[k] + (h * h) * Pn;
+    H.diagonal().array() += regularisation;
+    const MatUX G = S[k] + h * Pn;
+    const VecU hv = r[k] + h * Pbp;
+    llt_.compute(H);
+    if (llt_.info() != Eigen::Success) return false;
+    K[k] = -llt_.solve(G);
+    kff[k] = -llt_.solve(hv);
+    const MatXX Pk = Q[k] + Pn + G.transpose().lazyProduct(K[k]);
+    P[k] = 0.5 * (Pk + Pk.transpose());
+    p[k] = q[k] + Pbp + G.transpose() * kff[k];
+  }
+  dx[0] = dx0;
+  for (int k = 0; k < N_; ++k) {
+    du[k] = K[k] * dx[k] + kff[k];
+    dx[k + 1] = dx[k] + h * du[k] + b[k];
+    lambda[k] = P[k] * dx[k] + p[k];
+  }
+  lambda[N_] = P[N_] * dx[N_] + p[N_];
+  return true;
+  }
+}
+
 extern template class Riccati<4, 2>;
 extern template class Riccati<12, 12>;
 

@@ -206,6 +206,9 @@ private:
                 qp_.dx_lower[k][i] = ocp.x_lower[i] - X_[k * NX + i];
                 qp_.dx_upper[k][i] = ocp.x_upper[i] - X_[k * NX + i];
             }
+        // The exact xdot = u map (A = I, B = h I) lets Riccati skip A and B.
+        P.kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && NX == NU;
+        P.h = ocp.stage_length();
         const VecX dx0 = x0_ - Eigen::Map<const VecX>(X_.data());
         // Regularise only as far as needed (an exact Hessian can be indefinite).
         double reg = options_.regularisation;
