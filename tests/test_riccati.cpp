@@ -168,7 +168,15 @@ TEST(Riccati, KinematicVariantMatchesDenseKkt) {
       rc.A[k].setIdentity();
       rc.B[k] = h * Eigen::Matrix<double, 12, 12>::Identity();
     }
-    Riccati<12, 12> kin = rc;
+    // Inputs copied member by member: a copy of the whole solver would copy its
+    // never-computed LLT, whose status Eigen leaves uninitialised.
+    Riccati<12, 12> kin(rc.horizon());
+    kin.Q = rc.Q;
+    kin.S = rc.S;
+    kin.R = rc.R;
+    kin.q = rc.q;
+    kin.r = rc.r;
+    kin.b = rc.b;
     kin.kinematic = true;
     kin.h = h;
     for (int k = 0; k < kin.horizon(); ++k) {  // must not be read
