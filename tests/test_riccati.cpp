@@ -141,25 +141,10 @@ TEST(Riccati, MatchesDenseKktRandomSmall) {
   }
 }
 
+// The climbing model's shape, A = I and B = h I: the general recursion against the
+// dense KKT solve, and the kinematic variant (A and B assumed, never read) against it.
 TEST(Riccati, MatchesDenseKktClimbingShape) {
   std::mt19937 gen(777);
-  constexpr double h = 0.05;
-  for (int trial = 0; trial < 3; ++trial) {
-    Riccati<12, 12> rc(20);
-    fill_random_costs(rc, gen);
-    for (int k = 0; k < rc.horizon(); ++k) {
-      rc.A[k].setIdentity();
-      rc.B[k] = h * Eigen::Matrix<double, 12, 12>::Identity();
-    }
-    SCOPED_TRACE(trial);
-    expect_matches_dense(rc, random_matrix<Eigen::Matrix<double, 12, 1>>(gen));
-  }
-}
-
-// The kinematic variant (A = I, B = h I assumed, A and B left unset) solves the
-// same problems as the general recursion with A and B filled in.
-TEST(Riccati, KinematicVariantMatchesDenseKkt) {
-  std::mt19937 gen(778);
   constexpr double h = 0.05;
   for (int trial = 0; trial < 3; ++trial) {
     Riccati<12, 12> rc(20);
@@ -184,9 +169,9 @@ TEST(Riccati, KinematicVariantMatchesDenseKkt) {
       kin.B[k].setConstant(std::nan(""));
     }
     const Eigen::Matrix<double, 12, 1> dx0 = random_matrix<Eigen::Matrix<double, 12, 1>>(gen);
-    ASSERT_TRUE(kin.solve(dx0));
     SCOPED_TRACE(trial);
-    expect_matches_dense(rc, dx0);  // the general recursion against the dense KKT solve
+    expect_matches_dense(rc, dx0);
+    ASSERT_TRUE(kin.solve(dx0));
     for (int k = 0; k < rc.horizon(); ++k) {
       EXPECT_LT((kin.du[k] - rc.du[k]).cwiseAbs().maxCoeff(), 1e-10 * (1 + rc.du[k].cwiseAbs().maxCoeff()));
       EXPECT_LT((kin.dx[k + 1] - rc.dx[k + 1]).cwiseAbs().maxCoeff(), 1e-10 * (1 + rc.dx[k + 1].cwiseAbs().maxCoeff()));
