@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 namespace climb::solver {
 
@@ -17,8 +18,11 @@ namespace {
 //  * its field sums only the free holds above the one it left (a foot's only
 //    those below the waist); every other limb's field holds only its own hold,
 //    with Sm and Smf multiplied by holding_weight;
-//  * after regrasp_timeout without a new grasp it is offered a free higher hold
-//    within near_hold of its tip, or else its old hold back.
+//  * after regrasp_timeout without a new grasp (and again after every further
+//    timeout) its field is the one free hold, no lower than the one it left and
+//    within reach, nearest to its tip (the old hold if none is);
+//  * its grasp is any free hold, no lower than the one it left, held for
+//    t_grasp_min; holding limbs have no speed reward (Sh = 0), the waist keeps its.
 class Arbitration {
 public:
     Arbitration(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o)
@@ -66,12 +70,16 @@ public:
         for (int k = 0; k < m_.ntips; ++k) {
             // Only a limb that is looking for a higher hold is free of the holding
             // weight and rewarded for rising; one that settles after its timeout is
-            // held like the others (it may have to go back down).
+            // held like the others (it may have to go back down). Holding limbs get
+            // no speed reward: with every Qh near its clamp, the rewards of four limbs
+            // and the waist outweigh every well and the whole body lunges up the wall
+            // off its holds (watched near the top of both walls); the waist's reward
+            // alone lifts the body between the holds.
             const bool searching = k == flying_ && t - since_ < o_.regrasp_timeout;
             const double w = searching ? 1.0 : o_.holding_weight;
             p[m_.p_sm + k] = o_.Sm * w;
             p[m_.p_smf + k] = o_.Smf * w;
-            p[m_.p_sh + k] = k == flying_ && !searching ? 0.0 : o_.Sh;
+            p[m_.p_sh + k] = searching ? o_.Sh : 0.0;
         }
     }
 
@@ -88,6 +96,7 @@ private:
     int left_ = -1;                // the hold it left
     double since_ = 0.0;           // when it was designated
     int fallback_ = -1;            // after the timeout: the one hold it may take
+    int fallback_period_ = 0;      // timeouts elapsed when fallback_ was chosen
     std::vector<int> root_link_;   // per limb: the link its chain hangs off (-1 = waist)
     std::vector<double> reach_;    // per limb: length of its chain
     std::vector<double> points_;   // link_points of the current state
@@ -150,27 +159,43 @@ private:
     void detect_grasp(double t, const double* tips, double waist_y) {
         if (flying_ < 0) return;
         const int k = flying_;
-        const int j = nearest(k, tips, o_.metrics.r_grasp, -1);
+        // Any free hold no lower than the one it left counts, in its field or not
+        // (a foot that reaches a hold just above the waist has climbed); one another
+        // limb holds, or a lower one, does not: passing over it is not a grasp.
+        int j = -1;
+        double grasp_d = o_.metrics.r_grasp;
+        for (std::size_t i = 0; i < wall_.size(); ++i) {
+            const double d = distance(k, tips, static_cast<int>(i));
+            const bool ok = wall_[i].y >= wall_[left_].y - 1e-9 && free_hold(static_cast<int>(i), k);
+            if (d <= grasp_d && ok && ((wall_[i].mask >> k) & 1u)) {
+                grasp_d = d;
+                j = static_cast<int>(i);
+            }
+        }
         if (j >= 0 && j == near_hold_[k]) ++near_count_[k];
         else near_count_[k] = j >= 0 ? 1 : 0;
         near_hold_[k] = j;
         const bool timed_out = t - since_ >= o_.regrasp_timeout;
-        const bool allowed = j >= 0 && (timed_out ? j == (fallback_ >= 0 ? fallback_ : left_) : j != left_);
+        const bool allowed = j >= 0 && (timed_out || j != left_);
         if (allowed && near_count_[k] * o_.dt_ctrl >= o_.metrics.t_grasp_min - 1e-9) {
             own_[k] = j;
             flying_ = -1;
         }
-        if (timed_out && fallback_ < 0) {
-            // Once: a free hold above the left one within near_hold of the tip, else go back.
+        // Every regrasp_timeout in flight: the nearest free hold no lower than the
+        // one it left (that hold included) within reach; the old hold when none is.
+        // Re-chosen at each timeout: a limb pushed away from its choice (the body
+        // moved on) is not left chasing a well too far to pull it.
+        const int period = static_cast<int>((t - since_) / o_.regrasp_timeout + 1e-9);
+        if (period > fallback_period_) {
+            fallback_period_ = period;
             int best = -1;
-            double best_d = o_.near_hold;
+            double best_d = std::numeric_limits<double>::infinity();
             for (std::size_t i = 0; i < wall_.size(); ++i) {
                 const int h = static_cast<int>(i);
-                if (h == left_ || wall_[i].y <= wall_[left_].y || !free_hold(h, k) || !((wall_[i].mask >> k) & 1u))
-                    continue;
-                if (is_foot(m_, k) && wall_[i].y >= waist_y) continue;
+                if (wall_[i].y < wall_[left_].y - 1e-9 || !free_hold(h, k) || !((wall_[i].mask >> k) & 1u)) continue;
+                if (h != left_ && ((is_foot(m_, k) && wall_[i].y >= waist_y) || !reachable(k, h))) continue;
                 const double d = distance(k, tips, h);
-                if (d <= best_d) {
+                if (d < best_d) {
                     best_d = d;
                     best = h;
                 }
@@ -201,6 +226,7 @@ private:
         left_ = own_[best];
         since_ = t;
         fallback_ = -1;
+        fallback_period_ = 0;
         near_count_[best] = 0;
         near_hold_[best] = -1;
     }
@@ -257,8 +283,30 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     for (int i = 0; i < nu; ++i) ocp.p[m.p_su + i] = o.Su;
     for (const WallHold& h : wall) ocp.holds.insert(ocp.holds.end(), {h.x, h.y, h.s, static_cast<double>(h.mask)});
 
-    std::vector<double> x = o.start_holds.empty() ? std::vector<double>(m.x_nominal, m.x_nominal + nx)
-                                                  : start_pose(m, wall, o.start_holds);
+    // A climber starts on holds: each tip on the hold nearest to it in the nominal
+    // pose unless the caller names them (from the nominal pose itself the tips need
+    // a fraction of a second to fall into their wells, with nothing holding).
+    std::vector<int> start = o.start_holds;
+    if (start.empty() && o.start_on_holds) {
+        std::vector<double> nominal_tips(2 * nt);
+        m.tips(m.x_nominal, nominal_tips.data());
+        for (int k = 0; k < nt; ++k) {
+            int best = -1;
+            double best_d = std::numeric_limits<double>::infinity();
+            for (std::size_t j = 0; j < wall.size(); ++j) {
+                const double d = std::hypot(nominal_tips[2 * k] - wall[j].x, nominal_tips[2 * k + 1] - wall[j].y);
+                if (((wall[j].mask >> k) & 1u) && d < best_d) {
+                    best_d = d;
+                    best = static_cast<int>(j);
+                }
+            }
+            if (best < 0) throw std::invalid_argument("climb: no hold on the wall that limb " + std::to_string(k) + " may use");
+            start.push_back(best);
+        }
+    }
+    if (!start.empty() && static_cast<int>(start.size()) != nt)
+        throw std::invalid_argument("climb: start_holds needs one hold per limb");
+    std::vector<double> x = start.empty() ? std::vector<double>(m.x_nominal, m.x_nominal + nx) : start_pose(m, wall, start);
     if (o.start_perturbation > 0) {
         std::mt19937_64 rng(o.seed);
         std::uniform_real_distribution<double> d(-o.start_perturbation, o.start_perturbation);

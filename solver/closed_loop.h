@@ -44,12 +44,13 @@ struct ClimbOptions {
     double holding_weight = 5.0;  // Sm and Smf factor for limbs that hold
     double qh_max = 1.0;          // clamp of every Qh to [0, qh_max]; <= 0: no clamp
     double regrasp_timeout = 2.0; // s in flight before the limb settles for a near hold
-    double near_hold = 0.1;       // m, "a free higher hold within 0.1 m"
     double reach_fraction = 0.9;  // a moving limb is offered only holds this close to its root (x its length)
     MetricsOptions metrics;       // r_grasp, t_grasp_min (goal_height is set from above)
-    // Start holds per limb (indices into the wall): the start pose is then the
-    // nominal pose moved onto them (least squares). Empty: the nominal pose.
+    // Start holds per limb (indices into the wall): the start pose is the nominal
+    // pose moved onto them (least squares). Empty: with start_on_holds, the hold
+    // nearest to each tip of the nominal pose; without, the nominal pose itself.
     std::vector<int> start_holds;
+    bool start_on_holds = true;
     double start_perturbation = 0.0;  // rad, added to every joint angle of the start pose
     unsigned seed = 0;                // for the perturbation
     bool record_trace = false;

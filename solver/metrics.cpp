@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
 
 namespace climb::solver {
 
@@ -99,6 +100,7 @@ ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
 
   // Holding intervals -> grasps, per limb.
   std::vector<std::vector<int>> grasp_hold_index(nt);  // per limb, index into holds
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> grasp_samples(nt);  // first, last sample
   for (std::size_t k = 0; k < nt; ++k) {
     std::size_t i = 0;
     while (i < n) {
@@ -115,6 +117,7 @@ ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
         m.grasps.push_back(Grasp{static_cast<int>(k), holds[static_cast<std::size_t>(h)].id, start, end});
         m.hold_sequence[k].push_back(holds[static_cast<std::size_t>(h)].id);
         grasp_hold_index[k].push_back(h);
+        grasp_samples[k].push_back({i, last});
       }
       i = last + 1;
     }
@@ -123,10 +126,16 @@ ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
     return std::tie(a.start, a.limb) < std::tie(b.start, b.limb);
   });
 
-  for (const auto& seq : grasp_hold_index)
-    for (std::size_t g = 1; g < seq.size(); ++g)
-      if (holds[static_cast<std::size_t>(seq[g])].y < holds[static_cast<std::size_t>(seq[g - 1])].y)
-        ++m.downward_regrasps;
+  for (std::size_t k = 0; k < nt; ++k) {
+    const auto& seq = grasp_hold_index[k];
+    for (std::size_t g = 1; g < seq.size(); ++g) {
+      if (!(holds[static_cast<std::size_t>(seq[g])].y < holds[static_cast<std::size_t>(seq[g - 1])].y)) continue;
+      bool released = false;
+      for (std::size_t i = grasp_samples[k][g - 1].second + 1; i < grasp_samples[k][g].first && !released; ++i)
+        released = held[i * nt + k] < 0;
+      if (released) ++m.downward_regrasps;
+    }
+  }
 
   // Support.
   double w_ge2 = 0.0, w_ge3 = 0.0;

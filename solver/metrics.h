@@ -24,7 +24,11 @@
 // * Hold choice (hold_sequence): per limb, the hold ids of its grasps in time order. A
 //   limb that lets go of a hold and grasps it again appears twice.
 // * Downward regrasp: a pair of consecutive grasps of one limb whose second hold is
-//   strictly lower (y) than the first. Touches in between are ignored.
+//   strictly lower (y) than the first, with a release in between: at least one sample
+//   between the two at which the tip holds nothing. A tip that slides from one hold to a
+//   lower one a few centimetres away without ever leaving r_grasp of some hold has not
+//   let go (spec section 8: "count a regrasp only after a real grasp"). Touches in
+//   between are ignored.
 // * Climb time: the time of the first sample with waist_y >= goal_height (a sample time,
 //   not interpolated). goal_height NaN (the default) means the goal is never reached.
 // * Support at a sample: the number of limbs holding some hold (touch or grasp). support_min

@@ -203,6 +203,31 @@ TEST(ClimbMetrics, DownwardRegraspIsCounted) {
   EXPECT_EQ(m.downward_regrasps, 2);
 }
 
+TEST(ClimbMetrics, SlidingToALowerNeighbourWithoutLettingGoIsNotARegrasp) {
+  // Two holds 6 cm apart: a tip that slides from the upper to the lower one stays
+  // within r_grasp of one of them throughout, so it never let go; the same move with
+  // a sample in between that holds nothing is a downward regrasp.
+  const HoldPoint upper{1, 0.0, 0.80}, lower{2, -0.06, 0.78};
+  const std::vector<HoldPoint> holds{upper, lower};
+  const auto slide = history(60, 1, [&](int i, int) {
+    if (i < 20) return at(upper);
+    if (i < 25) return std::pair<double, double>{-0.02, 0.795};  // still within 5 cm of upper
+    return at(lower);
+  });
+  const ClimbMetrics m = climb_metrics(slide, holds, 1, MetricsOptions{});
+  EXPECT_EQ(m.hold_sequence[0], (std::vector<int>{1, 2}));
+  EXPECT_EQ(m.downward_regrasps, 0);
+
+  const auto release = history(60, 1, [&](int i, int) {
+    if (i < 20) return at(upper);
+    if (i < 25) return away();
+    return at(lower);
+  });
+  const ClimbMetrics r = climb_metrics(release, holds, 1, MetricsOptions{});
+  EXPECT_EQ(r.hold_sequence[0], (std::vector<int>{1, 2}));
+  EXPECT_EQ(r.downward_regrasps, 1);
+}
+
 TEST(ClimbMetrics, ClimbTimeIsTheFirstCrossing) {
   const std::vector<HoldPoint> holds{{0, 0.0, 0.0}};
   // Waist rises 0.01 per sample up to sample 60, falls back, rises again.
