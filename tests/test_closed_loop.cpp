@@ -1,9 +1,12 @@
-// Closed-loop climbs on the grid wall of spec section 6 (coarse dt_ctrl to stay
-// quick in CI): the patent's rule climbs and reports its figures; a solver that
-// cannot solve is reported per update and the run still ends cleanly.
+// Closed-loop climbs on the reference walls of spec section 6 (coarse dt_ctrl to
+// stay quick in CI): the default configuration climbs both hold by hold over seeded
+// start perturbations; the patent's rule climbs and reports its figures; a solver
+// that cannot solve is reported per update and the run still ends cleanly.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <string>
 
 #include "climbmpc/model.h"
 #include "solver/closed_loop.h"
@@ -17,6 +20,18 @@ std::vector<WallHold> grid_wall() {
     int id = 0;
     for (int j = 0; j < 14; ++j)
         for (double x : {-0.6, -0.3, 0.0, 0.3, 0.6}) wall.push_back({id++, x, 0.3 * j, 0.8, 15u});
+    return wall;
+}
+
+// 60 holds uniform in [-0.8, 0.8] x [0, 4], stabilities uniform in [0.3, 1].
+std::vector<WallHold> random60_wall() {
+    std::mt19937_64 rng(60);
+    std::uniform_real_distribution<double> X(-0.8, 0.8), Y(0.0, 4.0), S(0.3, 1.0);
+    std::vector<WallHold> wall;
+    for (int i = 0; i < 60; ++i) {
+        const double x = X(rng), y = Y(rng), s = S(rng);
+        wall.push_back({i, x, y, s, 15u});
+    }
     return wall;
 }
 
@@ -54,6 +69,7 @@ TEST(ClosedLoop, FailingSolverIsReportedAndTheRunEnds) {
     o.dt_ctrl = 0.1;
     o.time_limit = 2.0;
     o.sigma = std::nan("");  // every cost is NaN: no update can succeed
+    o.start_on_holds = false;
     const ClimbResult r = climb::solver::climb(*m, grid_wall(), o);
     EXPECT_EQ(r.updates, 20);
     EXPECT_EQ(r.solver_failures, r.updates);
@@ -62,19 +78,36 @@ TEST(ClosedLoop, FailingSolverIsReportedAndTheRunEnds) {
     EXPECT_NEAR(r.metrics.best_height, m->x_nominal[m->nlinks + 1], 1e-12) << "with no plan the robot stays";
 }
 
-// The default rule climbs the grid wall one limb at a time. (The full hold-by-hold
-// bar of issue 3, no instant with fewer than two limbs holding and no downward
-// regrasp, is not met yet: see the README.)
-TEST(ClosedLoop, ArbitratedRuleClimbsTheGridWallWithThreeLimbsHolding) {
+// The default configuration climbs both reference walls hold by hold (issue 3's
+// bar): at least three limbs holding 85% of the time, never fewer than two, no limb
+// re-grasping lower than its previous hold, the goal within the time limit. The
+// first escape is a branch point (spec section 7), so over perturbed starts.
+class HoldByHold : public ::testing::TestWithParam<std::tuple<std::string, unsigned>> {};
+
+TEST_P(HoldByHold, DefaultConfigurationClimbsHoldByHold) {
     const climb_model* m = climb_model_find("patent10");
     ASSERT_NE(m, nullptr);
+    const auto& [wall_name, seed] = GetParam();
+    const std::vector<WallHold> wall = wall_name == "grid" ? grid_wall() : random60_wall();
     ClimbOptions o;
-    o.dt_ctrl = 0.05;
     ASSERT_EQ(o.release, Release::Arbitrated);
-    const ClimbResult r = climb::solver::climb(*m, grid_wall(), o);
+    o.dt_ctrl = 0.05;
+    o.start_perturbation = seed ? 1e-3 : 0.0;
+    o.seed = seed;
+    const ClimbResult r = climb::solver::climb(*m, wall, o);
+    const ClimbMetrics& mt = r.metrics;
     EXPECT_EQ(r.solver_failures, 0);
-    EXPECT_TRUE(r.metrics.climbed) << "best height " << r.metrics.best_height;
-    EXPECT_GE(r.metrics.share_support_ge3, 0.85);
-    EXPECT_GE(r.metrics.share_support_ge2, 0.95);
-    for (const auto& seq : r.metrics.hold_sequence) EXPECT_GE(seq.size(), 4u) << "every limb climbs hold by hold";
+    EXPECT_TRUE(mt.climbed) << "best height " << mt.best_height;
+    EXPECT_LT(mt.climb_time, o.time_limit);
+    EXPECT_GE(mt.share_support_ge3, 0.85);
+    EXPECT_GE(mt.support_min, 2);
+    EXPECT_EQ(mt.downward_regrasps, 0);
+    for (const auto& seq : mt.hold_sequence) EXPECT_GE(seq.size(), 4u) << "every limb climbs hold by hold";
 }
+
+INSTANTIATE_TEST_SUITE_P(ReferenceWalls, HoldByHold,
+                         ::testing::Combine(::testing::Values(std::string("grid"), std::string("random60")),
+                                            ::testing::Values(0u, 1u, 2u)),
+                         [](const auto& info) {
+                             return std::get<0>(info.param) + "_seed" + std::to_string(std::get<1>(info.param));
+                         });
