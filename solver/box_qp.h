@@ -22,7 +22,6 @@ namespace climb::solver {
 struct BoxQpOptions {
     int max_iterations = 50;
     double tolerance = 1e-9;   // on complementarity and on the Newton step (inf-norm)
-    double sigma = 0.1;        // centring: target mu = sigma * mean complementarity
     double boundary = 0.995;   // fraction-to-the-boundary rule
     double interior = 1e-3;    // how far inside its box an infeasible starting point is put
 };
@@ -40,7 +39,8 @@ public:
         : qp(N), du_lower(N, VecU::Constant(-kInf)), du_upper(N, VecU::Constant(kInf)),
           dx_lower(N + 1, VecX::Constant(-kInf)), dx_upper(N + 1, VecX::Constant(kInf)),
           zu_lower(N, VecU::Zero()), zu_upper(N, VecU::Zero()), zx_lower(N + 1, VecX::Zero()),
-          zx_upper(N + 1, VecX::Zero()), Q_(N + 1), R_(N), q_(N + 1), r_(N), du_(N), dx_(N + 1) {}
+          zx_upper(N + 1, VecX::Zero()), Q_(N + 1), R_(N), q_(N + 1), r_(N), du_(N), dx_(N + 1),
+          du_aff_(N, VecU::Zero()), du_dir_(N, VecU::Zero()), dx_aff_(N + 1, VecX::Zero()), dx_dir_(N + 1, VecX::Zero()) {}
 
     // Problem data (Riccati's inputs) and bounds; dx_lower/upper[0] are ignored.
     Problem qp;
@@ -77,43 +77,71 @@ public:
         for (int k = 1; k <= N; ++k) init(dx_[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k]);
         dx_[0] = dx0;
 
-        double mu = std::max(options.sigma * complementarity(), 0.1 * options.tolerance);
         bounded_ = bound_count() > 0;
+        const VecU* no_u = nullptr;  // no second-order correction (the affine step)
+        const VecX* no_x = nullptr;
+        // Mehrotra's predictor-corrector: per iteration one factorisation and two
+        // solves with it. The affine step (mu = 0) predicts how far complementarity
+        // can fall; the centring sigma = (mu_aff / mu)^3 and the second-order term
+        // dS_aff dZ_aff correct it. Both solves share the barrier Hessian, so the
+        // second is Riccati's vector pass only.
         for (iterations = 1; iterations <= options.max_iterations; ++iterations) {
-            // Newton step of the barrier problem, as one QP in the full variables.
             for (int k = 0; k <= N; ++k) {
-                if (k < N) barrier(R_[k], r_[k], du_[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k], mu,
-                                   qp.R[k], qp.r[k]);
-                if (k >= 1) barrier(Q_[k], q_[k], dx_[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k], mu,
-                                    qp.Q[k], qp.q[k]);
+                if (k < N) barrier_hessian(R_[k], du_[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k], qp.R[k]);
+                if (k >= 1) barrier_hessian(Q_[k], dx_[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k], qp.Q[k]);
+            }
+            for (int k = 0; k <= N; ++k) {
+                if (k < N) barrier_gradient(r_[k], du_[k], no_u, du_lower[k], du_upper[k], zu_lower[k], zu_upper[k], 0.0, qp.r[k]);
+                if (k >= 1) barrier_gradient(q_[k], dx_[k], no_x, dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k], 0.0, qp.q[k]);
             }
             if (!qp.solve(dx0)) {
                 restore();
                 return false;
             }
-            // Longest step that keeps slacks and multipliers positive.
+            if (!bounded_) {
+                // No bounds: one Newton step is the exact solution.
+                for (int k = 0; k < N; ++k) du_[k] = qp.du[k];
+                for (int k = 1; k <= N; ++k) dx_[k] = qp.dx[k];
+                break;
+            }
+            // Affine direction and its longest feasible step.
+            for (int k = 0; k < N; ++k) du_aff_[k] = qp.du[k] - du_[k];
+            for (int k = 1; k <= N; ++k) dx_aff_[k] = qp.dx[k] - dx_[k];
+            double ap = 1.0, ad = 1.0;
+            for (int k = 0; k < N; ++k)
+                step_lengths(du_[k], du_aff_[k], no_u, du_lower[k], du_upper[k], zu_lower[k], zu_upper[k], 0.0, 1.0, ap, ad);
+            for (int k = 1; k <= N; ++k)
+                step_lengths(dx_[k], dx_aff_[k], no_x, dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k], 0.0, 1.0, ap, ad);
+            const double gap0 = complementarity();
+            const double gap_aff = affine_complementarity(ap, ad);
+            const double centring = std::clamp(std::pow(gap_aff / std::max(gap0, 1e-300), 3), 0.0, 1.0);
+            const double mu = std::max(centring * gap0, 0.1 * options.tolerance);
+            // Corrector: same Hessian, new gradient.
+            for (int k = 0; k <= N; ++k) {
+                if (k < N) barrier_gradient(r_[k], du_[k], &du_aff_[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k], mu, qp.r[k]);
+                if (k >= 1) barrier_gradient(q_[k], dx_[k], &dx_aff_[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k], mu, qp.q[k]);
+            }
+            qp.resolve(dx0);
+            for (int k = 0; k < N; ++k) du_dir_[k] = qp.du[k] - du_[k];
+            for (int k = 1; k <= N; ++k) dx_dir_[k] = qp.dx[k] - dx_[k];
             double alpha_p = 1.0, alpha_d = 1.0;
             for (int k = 0; k < N; ++k)
-                step_lengths(du_[k], qp.du[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k], mu,
-                             alpha_p, alpha_d);
+                step_lengths(du_[k], du_dir_[k], &du_aff_[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k], mu,
+                             options.boundary, alpha_p, alpha_d);
             for (int k = 1; k <= N; ++k)
-                step_lengths(dx_[k], qp.dx[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k], mu,
-                             alpha_p, alpha_d);
+                step_lengths(dx_[k], dx_dir_[k], &dx_aff_[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k], mu,
+                             options.boundary, alpha_p, alpha_d);
             double step = 0.0;
             for (int k = 0; k < N; ++k)
-                step = std::max(step, update(du_[k], qp.du[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k],
-                                             mu, alpha_p, alpha_d));
+                step = std::max(step, update(du_[k], du_dir_[k], &du_aff_[k], du_lower[k], du_upper[k], zu_lower[k],
+                                             zu_upper[k], mu, alpha_p, alpha_d));
             for (int k = 1; k <= N; ++k)
-                step = std::max(step, update(dx_[k], qp.dx[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k],
-                                             mu, alpha_p, alpha_d));
+                step = std::max(step, update(dx_[k], dx_dir_[k], &dx_aff_[k], dx_lower[k], dx_upper[k], zx_lower[k],
+                                             zx_upper[k], mu, alpha_p, alpha_d));
             const double gap = complementarity();
-            if (!bounded_) break;  // no bounds: one Newton step is the exact solution
             if (gap < options.tolerance && step < options.tolerance) break;
-            // Never drive the barrier far below the tolerance: slacks would underflow.
-            mu = std::max(options.sigma * gap, 0.1 * options.tolerance);
         }
-        // The final full Newton step's solution with the clean (unbarriered) data restored:
-        // qp.dx/du hold the last Newton target, which is the accepted iterate when alpha = 1.
+        // The interior iterate is the solution; the clean (unbarriered) data restored.
         for (int k = 0; k < N; ++k) qp.du[k] = du_[k];
         for (int k = 1; k <= N; ++k) qp.dx[k] = dx_[k];
         restore();
@@ -135,46 +163,68 @@ private:
         }
     }
 
-    // Hessian + diag(zl/sl + zu/su), gradient - mu/sl + mu/su - diag(.) d.
+    // Along direction dd (primal) from d: the affine multiplier changes
+    // dz = -z -/+ z dd / s, and Mehrotra's second-order terms dS_aff dZ_aff.
+    static double corr_lower(double s, double z, double dd_aff) { return dd_aff * (-z - z * dd_aff / s); }
+    static double corr_upper(double s, double z, double dd_aff) { return -dd_aff * (-z + z * dd_aff / s); }
+
+    // Hessian + diag(zl/sl + zu/su).
     template <class M, class V>
-    void barrier(const M& H0, const V& g0, const V& d, const V& lo, const V& hi, const V& zl, const V& zu,
-                 double mu, M& H, V& g) const {
+    static void barrier_hessian(const M& H0, const V& d, const V& lo, const V& hi, const V& zl, const V& zu, M& H) {
         H = H0;
+        for (int i = 0; i < d.size(); ++i) {
+            double sig = 0.0;
+            if (std::isfinite(lo[i])) sig += zl[i] / (d[i] - lo[i]);
+            if (std::isfinite(hi[i])) sig += zu[i] / (hi[i] - d[i]);
+            H(i, i) += sig;
+        }
+    }
+
+    // Gradient of the Newton QP whose solution is d + (the Newton step) for the
+    // complementarity targets s z = mu - corr: g0 - (mu - cl)/sl + (mu - cu)/su - diag(.) d.
+    template <class V>
+    static void barrier_gradient(const V& g0, const V& d, const V* aff, const V& lo, const V& hi, const V& zl,
+                                 const V& zu, double mu, V& g) {
         g = g0;
         for (int i = 0; i < d.size(); ++i) {
             double sig = 0.0, grad = 0.0;
             if (std::isfinite(lo[i])) {
                 const double s = d[i] - lo[i];
+                const double c = aff ? corr_lower(s, zl[i], (*aff)[i]) : 0.0;
                 sig += zl[i] / s;
-                grad -= mu / s;
+                grad -= (mu - c) / s;
             }
             if (std::isfinite(hi[i])) {
                 const double s = hi[i] - d[i];
+                const double c = aff ? corr_upper(s, zu[i], (*aff)[i]) : 0.0;
                 sig += zu[i] / s;
-                grad += mu / s;
+                grad += (mu - c) / s;
             }
-            H(i, i) += sig;
             g[i] += grad - sig * d[i];
         }
     }
 
-    // Fraction-to-the-boundary limits for the step from d to target.
+    // Multiplier directions for primal direction dd (with the corrections of aff).
+    static double dz_lower(double s, double z, double dd, double mu, double c) { return (mu - c) / s - z - z / s * dd; }
+    static double dz_upper(double s, double z, double dd, double mu, double c) { return (mu - c) / s - z + z / s * dd; }
+
+    // Fraction-to-the-boundary (tau) limits for the step dd from d.
     template <class V>
-    void step_lengths(const V& d, const V& target, const V& lo, const V& hi, const V& zl, const V& zu, double mu,
-                      double& alpha_p, double& alpha_d) const {
-        const double tau = options.boundary;
+    static void step_lengths(const V& d, const V& dd, const V* aff, const V& lo, const V& hi, const V& zl,
+                             const V& zu, double mu, double tau, double& alpha_p, double& alpha_d) {
         for (int i = 0; i < d.size(); ++i) {
-            const double dd = target[i] - d[i];
             if (std::isfinite(lo[i])) {
                 const double s = d[i] - lo[i];
-                if (dd < 0) alpha_p = std::min(alpha_p, -tau * s / dd);
-                const double dz = mu / s - zl[i] - zl[i] / s * dd;
+                if (dd[i] < 0) alpha_p = std::min(alpha_p, -tau * s / dd[i]);
+                const double c = aff ? corr_lower(s, zl[i], (*aff)[i]) : 0.0;
+                const double dz = dz_lower(s, zl[i], dd[i], mu, c);
                 if (dz < 0) alpha_d = std::min(alpha_d, -tau * zl[i] / dz);
             }
             if (std::isfinite(hi[i])) {
                 const double s = hi[i] - d[i];
-                if (dd > 0) alpha_p = std::min(alpha_p, tau * s / dd);
-                const double dz = mu / s - zu[i] + zu[i] / s * dd;
+                if (dd[i] > 0) alpha_p = std::min(alpha_p, tau * s / dd[i]);
+                const double c = aff ? corr_upper(s, zu[i], (*aff)[i]) : 0.0;
+                const double dz = dz_upper(s, zu[i], dd[i], mu, c);
                 if (dz < 0) alpha_d = std::min(alpha_d, -tau * zu[i] / dz);
             }
         }
@@ -182,23 +232,50 @@ private:
 
     // Takes the step; returns its size (inf-norm of the primal change).
     template <class V>
-    double update(V& d, const V& target, const V& lo, const V& hi, V& zl, V& zu, double mu, double alpha_p,
-                  double alpha_d) const {
+    static double update(V& d, const V& dd, const V* aff, const V& lo, const V& hi, V& zl, V& zu, double mu,
+                         double alpha_p, double alpha_d) {
         double step = 0.0;
         for (int i = 0; i < d.size(); ++i) {
-            const double dd = target[i] - d[i];
             if (std::isfinite(lo[i])) {
                 const double s = d[i] - lo[i];
-                zl[i] += alpha_d * (mu / s - zl[i] - zl[i] / s * dd);
+                const double c = aff ? corr_lower(s, zl[i], (*aff)[i]) : 0.0;
+                zl[i] += alpha_d * dz_lower(s, zl[i], dd[i], mu, c);
             }
             if (std::isfinite(hi[i])) {
                 const double s = hi[i] - d[i];
-                zu[i] += alpha_d * (mu / s - zu[i] + zu[i] / s * dd);
+                const double c = aff ? corr_upper(s, zu[i], (*aff)[i]) : 0.0;
+                zu[i] += alpha_d * dz_upper(s, zu[i], dd[i], mu, c);
             }
-            d[i] += alpha_p * dd;
-            step = std::max(step, std::fabs(alpha_p * dd));
+            d[i] += alpha_p * dd[i];
+            step = std::max(step, std::fabs(alpha_p * dd[i]));
         }
         return step;
+    }
+
+    // Mean complementarity after the affine step (alpha_p, alpha_d), without taking it.
+    double affine_complementarity(double alpha_p, double alpha_d) const {
+        double sum = 0.0;
+        int count = 0;
+        auto add = [&](const auto& d, const auto& dd, const auto& lo, const auto& hi, const auto& zl, const auto& zu) {
+            for (int i = 0; i < d.size(); ++i) {
+                if (std::isfinite(lo[i])) {
+                    const double s = d[i] - lo[i];
+                    const double dz = dz_lower(s, zl[i], dd[i], 0.0, 0.0);
+                    sum += (s + alpha_p * dd[i]) * (zl[i] + alpha_d * dz);
+                    ++count;
+                }
+                if (std::isfinite(hi[i])) {
+                    const double s = hi[i] - d[i];
+                    const double dz = dz_upper(s, zu[i], dd[i], 0.0, 0.0);
+                    sum += (s - alpha_p * dd[i]) * (zu[i] + alpha_d * dz);
+                    ++count;
+                }
+            }
+        };
+        const int N = qp.horizon();
+        for (int k = 0; k < N; ++k) add(du_[k], du_aff_[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k]);
+        for (int k = 1; k <= N; ++k) add(dx_[k], dx_aff_[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k]);
+        return count ? sum / count : 0.0;
     }
 
     bool inside_boxes() const {
@@ -256,6 +333,8 @@ private:
     Array<VecU> r_;
     Array<VecU> du_;  // current interior iterate
     Array<VecX> dx_;
+    Array<VecU> du_aff_, du_dir_;  // affine and corrected directions
+    Array<VecX> dx_aff_, dx_dir_;
     bool bounded_ = false;
 };
 

@@ -371,7 +371,8 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         else std::copy(plan.begin() + stage * nu, plan.begin() + (stage + 1) * nu, u.begin());
         if (o.record_trace)
             r.trace.push_back({t, x, u, tips, qh, o.release == Release::Arbitrated ? arbitration.flying() : -1,
-                               st.seconds, st.iterations, to_string(st.status)});
+                               st.seconds, st.iterations, st.qp_iterations, st.line_search_cuts, st.kkt,
+                               to_string(st.status)});
 
         // The plant: the same kinematic model, exact over the update (u held).
         m.step(x.data(), u.data(), o.dt_ctrl, x_next.data());

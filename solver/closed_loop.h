@@ -38,8 +38,10 @@ struct ClimbOptions {
     double u_bound = 2.0;
     Hessian hessian = Hessian::TipSpace;
     Integrator integrator = Integrator::Discrete;
-    // Weights (spec section 7's tuned values for the grid wall).
-    double Sm = 1.0, Smf = 1.0, Sh = 10.0, Su = 1.0;
+    // Weights: spec section 7's tuned values for the random wall (Sm = Smf = 3),
+    // which under this arbitration climb both reference walls (the grid's Sm = 1
+    // loses support on random60 in some seeds).
+    double Sm = 3.0, Smf = 3.0, Sh = 10.0, Su = 1.0;
     // Arbitration (section 8).
     double holding_weight = 5.0;  // Sm and Smf factor for limbs that hold
     double qh_max = 1.0;          // clamp of every Qh to [0, qh_max]; <= 0: no clamp
@@ -62,7 +64,10 @@ struct ClimbTraceRow {
     std::vector<double> x, u, tips, qh;
     int flying;  // the limb arbitration lets go, or -1
     double solve_seconds;
-    int iterations;
+    int iterations;        // SQP iterations of this update
+    int qp_iterations;     // interior-point iterations, summed over them
+    int line_search_cuts;
+    double kkt;            // KKT residual at the end of the update
     const char* status;
 };
 

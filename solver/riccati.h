@@ -84,11 +84,18 @@ class Riccati {
   // (P, p, K, kff are partially overwritten and meaningless).
   bool solve(const VecX& dx0);
 
+  // Solves again after only the gradients q, r changed (Q, S, R, A, B, b and the
+  // regularisation as at the last successful solve()): the factorisations are
+  // reused, so only vectors are recomputed (an interior point's corrector step).
+  void resolve(const VecX& dx0);
+
  private:
   bool solve_kinematic(const VecX& dx0);
+  void forward(const VecX& dx0);
 
   int N_;
-  Eigen::LLT<MatUU> llt_;
+  Array<Eigen::LLT<MatUU>> llt_;  // per stage, kept for resolve()
+  Array<MatUX> G_;
 };
 
 template <int NX, int NU>
@@ -108,7 +115,9 @@ Riccati<NX, NU>::Riccati(int N)
       p(N + 1, VecX::Zero()),
       K(N, MatUX::Zero()),
       kff(N, VecU::Zero()),
-      N_(N) {}
+      N_(N),
+      llt_(N, Eigen::LLT<MatUU>(MatUU::Identity())),
+      G_(N, MatUX::Zero()) {}
 
 template <int NX, int NU>
 bool Riccati<NX, NU>::solve(const VecX& dx0) {
@@ -128,25 +137,56 @@ bool Riccati<NX, NU>::solve(const VecX& dx0) {
     const MatUX G = S[k] + PB.transpose().lazyProduct(A[k]);
     const VecU h = r[k] + B[k].transpose() * Pbp;
 
-    llt_.compute(H);
-    if (llt_.info() != Eigen::Success) return false;
-    K[k] = -llt_.solve(G);
-    kff[k] = -llt_.solve(h);
+    Eigen::LLT<MatUU>& llt = llt_[k];
+    llt.compute(H);
+    if (llt.info() != Eigen::Success) return false;
+    G_[k] = G;
+    K[k] = -llt.solve(G);
+    kff[k] = -llt.solve(h);
 
     const MatXX PA = Pn.lazyProduct(A[k]);
     const MatXX Pk = Q[k] + A[k].transpose().lazyProduct(PA) + G.transpose().lazyProduct(K[k]);
     P[k] = 0.5 * (Pk + Pk.transpose());
     p[k] = q[k] + A[k].transpose() * Pbp + G.transpose() * kff[k];
   }
+  forward(dx0);
+  return true;
+}
 
+template <int NX, int NU>
+void Riccati<NX, NU>::resolve(const VecX& dx0) {
+  p[N_] = q[N_];
+  for (int k = N_ - 1; k >= 0; --k) {
+    const VecX Pbp = P[k + 1] * b[k] + p[k + 1];
+    if constexpr (NX == NU) {
+      if (kinematic) {
+        kff[k] = -llt_[k].solve(r[k] + h * Pbp);
+        p[k] = q[k] + Pbp + G_[k].transpose() * kff[k];
+        continue;
+      }
+    }
+    kff[k] = -llt_[k].solve(r[k] + B[k].transpose() * Pbp);
+    p[k] = q[k] + A[k].transpose() * Pbp + G_[k].transpose() * kff[k];
+  }
+  forward(dx0);
+}
+
+template <int NX, int NU>
+void Riccati<NX, NU>::forward(const VecX& dx0) {
   dx[0] = dx0;
   for (int k = 0; k < N_; ++k) {
     du[k] = K[k] * dx[k] + kff[k];
+    if constexpr (NX == NU) {
+      if (kinematic) {
+        dx[k + 1] = dx[k] + h * du[k] + b[k];
+        lambda[k] = P[k] * dx[k] + p[k];
+        continue;
+      }
+    }
     dx[k + 1] = A[k] * dx[k] + B[k] * du[k] + b[k];
     lambda[k] = P[k] * dx[k] + p[k];
   }
   lambda[N_] = P[N_] * dx[N_] + p[N_];
-  return true;
 }
 
 // Sizes instantiated once in riccati.cpp (others are instantiated where used).
@@ -162,21 +202,17 @@ bool Riccati<NX, NU>::solve_kinematic(const VecX& dx0) {
     H.diagonal().array() += regularisation;
     const MatUX G = S[k] + h * Pn;
     const VecU hv = r[k] + h * Pbp;
-    llt_.compute(H);
-    if (llt_.info() != Eigen::Success) return false;
-    K[k] = -llt_.solve(G);
-    kff[k] = -llt_.solve(hv);
+    Eigen::LLT<MatUU>& llt = llt_[k];
+    llt.compute(H);
+    if (llt.info() != Eigen::Success) return false;
+    G_[k] = G;
+    K[k] = -llt.solve(G);
+    kff[k] = -llt.solve(hv);
     const MatXX Pk = Q[k] + Pn + G.transpose().lazyProduct(K[k]);
     P[k] = 0.5 * (Pk + Pk.transpose());
     p[k] = q[k] + Pbp + G.transpose() * kff[k];
   }
-  dx[0] = dx0;
-  for (int k = 0; k < N_; ++k) {
-    du[k] = K[k] * dx[k] + kff[k];
-    dx[k + 1] = dx[k] + h * du[k] + b[k];
-    lambda[k] = P[k] * dx[k] + p[k];
-  }
-  lambda[N_] = P[N_] * dx[N_] + p[N_];
+  forward(dx0);
   return true;
   }
 }
