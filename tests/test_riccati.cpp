@@ -180,6 +180,38 @@ TEST(Riccati, MatchesDenseKktClimbingShape) {
   }
 }
 
+// resolve(): new gradients on the kept factorisations equal a fresh solve with them
+// (general recursion and the kinematic variant), and differ from the old solution.
+TEST(Riccati, ResolveWithNewGradientsMatchesAFreshSolve) {
+  std::mt19937 gen(4242);
+  constexpr double h = 0.05;
+  for (const bool kinematic : {false, true}) {
+    Riccati<12, 12> rc(20);
+    fill_random_costs(rc, gen);
+    for (int k = 0; k < rc.horizon(); ++k) {
+      rc.A[k].setIdentity();
+      rc.B[k] = h * Eigen::Matrix<double, 12, 12>::Identity();
+    }
+    rc.kinematic = kinematic;
+    rc.h = h;
+    const Eigen::Matrix<double, 12, 1> dx0 = random_matrix<Eigen::Matrix<double, 12, 1>>(gen);
+    ASSERT_TRUE(rc.solve(dx0));
+    const auto old_du = rc.du;
+    for (int k = 0; k <= rc.horizon(); ++k) {
+      rc.q[k] = random_matrix<Eigen::Matrix<double, 12, 1>>(gen);
+      if (k < rc.horizon()) rc.r[k] = random_matrix<Eigen::Matrix<double, 12, 1>>(gen);
+    }
+    rc.resolve(dx0);
+    SCOPED_TRACE(kinematic);
+    const DenseSolution ref = dense_kkt(rc, dx0);
+    const DenseSolution got = stacked(rc);
+    EXPECT_LT(rel_err(got.x, ref.x), 1e-9);
+    EXPECT_LT(rel_err(got.u, ref.u), 1e-9);
+    EXPECT_LT(rel_err(got.lambda, ref.lambda), 1e-9);
+    EXPECT_GT((rc.du[0] - old_du[0]).norm(), 1e-3);
+  }
+}
+
 TEST(Riccati, NonConvexRButPositiveReducedHessianStillSolves) {
   // R < 0 is fine as long as H = R + B'PB > 0; the dense KKT still agrees.
   std::mt19937 gen(4);
