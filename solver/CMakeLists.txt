@@ -4,6 +4,7 @@ add_library(climb_solver STATIC
   riccati.cpp
   integrator_discrete.cpp
   integrator_cvodes.cpp
+  plant.cpp
   registry.cpp
   closed_loop.cpp
   metrics.cpp)

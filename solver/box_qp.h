@@ -24,6 +24,7 @@ struct BoxQpOptions {
     double tolerance = 1e-9;   // on complementarity and on the Newton step (inf-norm)
     double boundary = 0.995;   // fraction-to-the-boundary rule
     double interior = 1e-3;    // how far inside its box an infeasible starting point is put
+    int active_set_passes = 4; // warm-started active-set passes before the interior point (0: none)
 };
 
 template <int NX, int NU>
@@ -40,7 +41,8 @@ public:
           dx_lower(N + 1, VecX::Constant(-kInf)), dx_upper(N + 1, VecX::Constant(kInf)),
           zu_lower(N, VecU::Zero()), zu_upper(N, VecU::Zero()), zx_lower(N + 1, VecX::Zero()),
           zx_upper(N + 1, VecX::Zero()), Q_(N + 1), R_(N), q_(N + 1), r_(N), du_(N), dx_(N + 1),
-          du_aff_(N, VecU::Zero()), du_dir_(N, VecU::Zero()), dx_aff_(N + 1, VecX::Zero()), dx_dir_(N + 1, VecX::Zero()) {}
+          du_aff_(N, VecU::Zero()), du_dir_(N, VecU::Zero()), dx_aff_(N + 1, VecX::Zero()), dx_dir_(N + 1, VecX::Zero()),
+          au_(N, VecU::Zero()), mult_u_(N, VecU::Zero()), ax_(N + 1, VecX::Zero()), mult_x_(N + 1, VecX::Zero()) {}
 
     // Problem data (Riccati's inputs) and bounds; dx_lower/upper[0] are ignored.
     Problem qp;
@@ -70,8 +72,18 @@ public:
             iterations = 1;
             for (auto* z : {&zu_lower, &zu_upper}) for (auto& v : *z) v.setZero();
             for (auto* z : {&zx_lower, &zx_upper}) for (auto& v : *z) v.setZero();
+            for (auto& a : au_) a.setZero();
+            for (auto& a : ax_) a.setZero();
             return true;
         }
+        // Between real-time updates the active bounds rarely change: an active set
+        // warm-started from the last solve usually finishes in one or two passes,
+        // where the interior point needs five to ten. Fall back to it otherwise.
+        if (options.active_set_passes > 0) {
+            if (active_set(dx0)) return true;
+            iterations = 0;
+        }
+        const int active_set_iterations = iterations;
         // Start strictly inside every box, multipliers at one.
         for (int k = 0; k < N; ++k) init(du_[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k]);
         for (int k = 1; k <= N; ++k) init(dx_[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k]);
@@ -146,11 +158,139 @@ public:
         for (int k = 1; k <= N; ++k) qp.dx[k] = dx_[k];
         restore();
         if (iterations > options.max_iterations) iterations = options.max_iterations;
+        // Remember which bounds ended active, for the next solve's active set.
+        for (int k = 0; k < N; ++k) remember(du_[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k], au_[k]);
+        for (int k = 1; k <= N; ++k) remember(dx_[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k], ax_[k]);
+        iterations += active_set_iterations;
         return true;
     }
 
 private:
     static constexpr double kInf = std::numeric_limits<double>::infinity();
+    static constexpr double kPin = 1e8;  // penalty that pins an active component to its bound
+
+    // Primal active set on Riccati: active components are pinned to their bounds by
+    // an augmented-Lagrangian penalty (1/2 M (d - b)^2 -+ z (d - b), with z the
+    // multiplier estimate, so the pin is exact after one vector-only resolve); then
+    // violated free components join, active ones with a negative multiplier leave.
+    bool active_set(const VecX& dx0) {
+        const int N = qp.horizon();
+        // Start from the last active set plus what the unconstrained step violates.
+        for (int k = 0; k < N; ++k) join_violated(qp.du[k], du_lower[k], du_upper[k], au_[k]);
+        for (int k = 1; k <= N; ++k) join_violated(qp.dx[k], dx_lower[k], dx_upper[k], ax_[k]);
+        for (int k = 1; k <= N; ++k) mult_x_[k].setZero();
+        for (int k = 0; k < N; ++k) mult_u_[k].setZero();
+        for (iterations = 1; iterations <= options.active_set_passes; ++iterations) {
+            for (int k = 0; k <= N; ++k) {
+                if (k < N) pin(R_[k], r_[k], du_lower[k], du_upper[k], au_[k], qp.R[k], qp.r[k]);
+                if (k >= 1) pin(Q_[k], q_[k], dx_lower[k], dx_upper[k], ax_[k], qp.Q[k], qp.q[k]);
+            }
+            if (!qp.solve(dx0)) break;
+            // Multiplier estimates from the penalty's force, then the exact pin.
+            for (int k = 0; k < N; ++k) estimate(qp.du[k], du_lower[k], du_upper[k], au_[k], mult_u_[k]);
+            for (int k = 1; k <= N; ++k) estimate(qp.dx[k], dx_lower[k], dx_upper[k], ax_[k], mult_x_[k]);
+            for (int k = 0; k <= N; ++k) {
+                if (k < N) pin_gradient(r_[k], du_lower[k], du_upper[k], au_[k], mult_u_[k], qp.r[k]);
+                if (k >= 1) pin_gradient(q_[k], dx_lower[k], dx_upper[k], ax_[k], mult_x_[k], qp.q[k]);
+            }
+            qp.resolve(dx0);
+            for (int k = 0; k < N; ++k) estimate_refined(qp.du[k], du_lower[k], du_upper[k], au_[k], mult_u_[k]);
+            for (int k = 1; k <= N; ++k) estimate_refined(qp.dx[k], dx_lower[k], dx_upper[k], ax_[k], mult_x_[k]);
+            bool changed = false;
+            for (int k = 0; k < N; ++k) changed |= revise(qp.du[k], du_lower[k], du_upper[k], au_[k], mult_u_[k]);
+            for (int k = 1; k <= N; ++k) changed |= revise(qp.dx[k], dx_lower[k], dx_upper[k], ax_[k], mult_x_[k]);
+            if (!changed) {
+                for (int k = 0; k < N; ++k) split(au_[k], mult_u_[k], zu_lower[k], zu_upper[k]);
+                for (int k = 1; k <= N; ++k) split(ax_[k], mult_x_[k], zx_lower[k], zx_upper[k]);
+                zx_lower[0].setZero();
+                zx_upper[0].setZero();
+                restore();
+                return true;
+            }
+        }
+        restore();
+        for (auto& a : au_) a.setZero();
+        for (auto& a : ax_) a.setZero();
+        return false;
+    }
+
+    template <class V>
+    static void join_violated(const V& d, const V& lo, const V& hi, V& a) {
+        for (int i = 0; i < d.size(); ++i) {
+            if (d[i] < lo[i]) a[i] = -1;
+            else if (d[i] > hi[i]) a[i] = 1;
+            if ((a[i] < 0 && !std::isfinite(lo[i])) || (a[i] > 0 && !std::isfinite(hi[i]))) a[i] = 0;
+        }
+    }
+
+    // H + M on pinned diagonals; gradient -M b (the multiplier term is added by pin_gradient).
+    template <class M, class V>
+    static void pin(const M& H0, const V& g0, const V& lo, const V& hi, const V& a, M& H, V& g) {
+        H = H0;
+        g = g0;
+        for (int i = 0; i < a.size(); ++i) {
+            if (a[i] == 0) continue;
+            H(i, i) += kPin;
+            g[i] -= kPin * (a[i] < 0 ? lo[i] : hi[i]);
+        }
+    }
+
+    // Gradient with the multiplier estimate z: lower pin -z, upper pin +z.
+    template <class V>
+    static void pin_gradient(const V& g0, const V& lo, const V& hi, const V& a, const V& z, V& g) {
+        g = g0;
+        for (int i = 0; i < a.size(); ++i) {
+            if (a[i] == 0) continue;
+            g[i] -= kPin * (a[i] < 0 ? lo[i] : hi[i]);
+            g[i] += a[i] < 0 ? -z[i] : z[i];
+        }
+    }
+
+    // The penalty's force on a pinned component: the bound's multiplier (>= 0 when right).
+    template <class V>
+    static void estimate(const V& d, const V& lo, const V& hi, const V& a, V& z) {
+        for (int i = 0; i < a.size(); ++i)
+            z[i] = a[i] == 0 ? 0.0 : (a[i] < 0 ? kPin * (lo[i] - d[i]) : kPin * (d[i] - hi[i]));
+    }
+    template <class V>
+    static void estimate_refined(const V& d, const V& lo, const V& hi, const V& a, V& z) {
+        for (int i = 0; i < a.size(); ++i)
+            if (a[i] != 0) z[i] += a[i] < 0 ? kPin * (lo[i] - d[i]) : kPin * (d[i] - hi[i]);
+    }
+
+    // Joins violated free components, releases pinned ones with a negative multiplier.
+    template <class V>
+    bool revise(const V& d, const V& lo, const V& hi, V& a, const V& z) const {
+        bool changed = false;
+        const double tol = 1e-9 * (1.0 + d.cwiseAbs().maxCoeff());
+        for (int i = 0; i < a.size(); ++i) {
+            if (a[i] == 0) {
+                if (d[i] < lo[i] - tol) { a[i] = -1; changed = true; }
+                else if (d[i] > hi[i] + tol) { a[i] = 1; changed = true; }
+            } else if (z[i] < -options.tolerance) {
+                a[i] = 0;
+                changed = true;
+            }
+        }
+        return changed;
+    }
+
+    template <class V>
+    static void split(const V& a, const V& z, V& zl, V& zu) {
+        for (int i = 0; i < a.size(); ++i) {
+            zl[i] = a[i] < 0 ? std::max(z[i], 0.0) : 0.0;
+            zu[i] = a[i] > 0 ? std::max(z[i], 0.0) : 0.0;
+        }
+    }
+
+    template <class V>
+    static void remember(const V& d, const V& lo, const V& hi, const V& zl, const V& zu, V& a) {
+        for (int i = 0; i < d.size(); ++i) {
+            a[i] = 0;
+            if (std::isfinite(lo[i]) && zl[i] > 1e-6 && d[i] - lo[i] < 1e-6) a[i] = -1;
+            if (std::isfinite(hi[i]) && zu[i] > 1e-6 && hi[i] - d[i] < 1e-6) a[i] = 1;
+        }
+    }
 
     template <class V>
     void init(V& d, const V& lo, const V& hi, V& zl, V& zu) const {
@@ -335,6 +475,8 @@ private:
     Array<VecX> dx_;
     Array<VecU> du_aff_, du_dir_;  // affine and corrected directions
     Array<VecX> dx_aff_, dx_dir_;
+    Array<VecU> au_, mult_u_;      // active set: -1 at lower, +1 at upper, 0 free; multipliers
+    Array<VecX> ax_, mult_x_;
     bool bounded_ = false;
 };
 

@@ -1,5 +1,7 @@
 #include "solver/closed_loop.h"
 
+#include "solver/plant.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -324,7 +326,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
 
     // A converged solve before the first update (spec section 7: without it RTI
     // leaves the reference at once), handed to the closed-loop optimiser.
-    auto solver = make_optimizer(o.optimizer, m, o.stages);
+    auto solver = make_optimizer(o.optimizer, m, o.stages, o.optimizer_options ? &*o.optimizer_options : nullptr);
     // It always predicts with the discrete integrator: a start is a start, and with
     // CVODES a converged solve costs minutes.
     {
@@ -334,6 +336,9 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         start->solve(start_ocp, x.data());
         solver->set_guess(start->states(), start->inputs());
     }
+
+    Plant plant(m, PlantOptions{o.plant_tau});
+    plant.reset(x.data());
 
     ClimbResult r;
     std::vector<ClimbSample> samples;
@@ -374,8 +379,15 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
                                st.seconds, st.iterations, st.qp_iterations, st.line_search_cuts, st.kkt,
                                to_string(st.status)});
 
-        // The plant: the same kinematic model, exact over the update (u held).
-        m.step(x.data(), u.data(), o.dt_ctrl, x_next.data());
+        // The plant, integrated by CVODE over the update with u held. A plant that
+        // cannot be integrated ends the run (its metrics up to here stay).
+        try {
+            plant.advance(u.data(), o.dt_ctrl);
+        } catch (const std::exception& e) {
+            r.status = std::string("plant_failed: ") + e.what();
+            break;
+        }
+        std::copy(plant.state(), plant.state() + nx, x_next.begin());
         m.tips(x_next.data(), tips_next.data());
         // Qh_k = integral of (v_ref - v_k,y): exactly v_ref dt - (rise of tip k) per update.
         for (int k = 0; k < nt; ++k) qh[k] += o.v_ref * o.dt_ctrl - (tips_next[2 * k + 1] - tips[2 * k + 1]);

@@ -9,6 +9,7 @@
 //  * arbitrated — spec section 8: at most one limb in flight; see closed_loop.cpp.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct WallHold {
 
 struct ClimbOptions {
     std::string optimizer = "rti";
+    std::optional<OptimizerOptions> optimizer_options;  // none: default_options(optimizer)
     Release release = Release::Arbitrated;
     double dt_ctrl = 0.01;      // s, update period
     double time_limit = 60.0;   // s
@@ -48,6 +50,10 @@ struct ClimbOptions {
     double regrasp_timeout = 2.0; // s in flight before the limb settles for a near hold
     double reach_fraction = 0.9;  // a moving limb is offered only holds this close to its root (x its length)
     MetricsOptions metrics;       // r_grasp, t_grasp_min (goal_height is set from above)
+    // The plant (SUNDIALS CVODE between updates): the model itself, or with a
+    // first-order lag of time constant plant_tau (s) between commanded and actual
+    // speeds, which the controller does not model (robustness to mismatch).
+    double plant_tau = 0.0;
     // Start holds per limb (indices into the wall): the start pose is the nominal
     // pose moved onto them (least squares). Empty: with start_on_holds, the hold
     // nearest to each tip of the nominal pose; without, the nominal pose itself.

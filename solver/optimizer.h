@@ -27,6 +27,7 @@ struct OptimizerOptions {
     WarmStart warm_start = WarmStart::Keep;
     double regularisation = 0.0;     // added to every input-block diagonal of the QP
     int max_line_search_cuts = 12;   // halvings of the step before giving up
+    double qp_tolerance = 1e-9;      // interior point: complementarity and step (inf-norm)
 };
 
 class Optimizer {

@@ -33,6 +33,7 @@ public:
           Xt_(X_.size()), Ut_(U_.size()), lambda_(stages + 1, VecX::Zero()),
           gN_(NX), HN_(NX * NX) {
         if (m.nx != NX || m.nu != NU) throw std::invalid_argument("Sqp: model sizes differ from the template's");
+        qp_.options.tolerance = options.qp_tolerance;
         for (auto& s : stage_) s.resize(m);
         for (auto& s : trial_) s.resize(m);
     }

@@ -12,6 +12,7 @@ add_executable(climb_tests
   test_sqp.cpp
   test_closed_loop.cpp
   test_integrators_agree.cpp
+  test_plant.cpp
   test_riccati.cpp)
 target_include_directories(climb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(climb_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
