@@ -111,3 +111,19 @@ INSTANTIATE_TEST_SUITE_P(ReferenceWalls, HoldByHold,
                          [](const auto& info) {
                              return std::get<0>(info.param) + "_seed" + std::to_string(std::get<1>(info.param));
                          });
+
+// Model mismatch: a plant whose actuators lag the commands by 50 ms (which the
+// controller does not model) is still climbed hold by hold.
+TEST(ClosedLoop, LaggingPlantStillClimbsHoldByHold) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    ClimbOptions o;
+    o.dt_ctrl = 0.05;
+    o.plant_tau = 0.05;
+    const ClimbResult r = climb::solver::climb(*m, grid_wall(), o);
+    EXPECT_EQ(r.status, "climbed");
+    EXPECT_TRUE(r.metrics.climbed) << "best height " << r.metrics.best_height;
+    EXPECT_GE(r.metrics.share_support_ge3, 0.85);
+    EXPECT_GE(r.metrics.support_min, 2);
+    EXPECT_EQ(r.metrics.downward_regrasps, 0);
+}
