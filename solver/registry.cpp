@@ -32,10 +32,13 @@ OptimizerOptions default_options(const std::string& name) {
         o.on_demand_kkt = 1e-1;
         o.kkt_tolerance = 1e-8;
     } else if (name == "sqp") {
-        // The tip-space Hessian omits the speed term's curvature, so convergence is
-        // linear (about x0.75 per iteration on the reference OCP): allow many.
+        // The tip-space Hessian omits the speed term's curvature, so on its own SQP
+        // converges only linearly (about x0.75 per iteration on the reference OCP);
+        // below a KKT residual of 0.1 the exact Hessian takes over and Newton's
+        // quadratic convergence finishes in a few iterations.
         o.max_iterations = 300;
         o.kkt_tolerance = 1e-6;
+        o.exact_hessian_kkt = 1e-1;
     } else {
         throw std::invalid_argument("unknown optimiser '" + name + "'");
     }

@@ -59,7 +59,12 @@ public:
         data_ = StageData{&m_, ocp.p.data(), ocp.holds.data(), ocp.n_holds(), ocp.stage_length()};
         x0_ = Eigen::Map<const VecX>(x0);
 
+        hessian_ = ocp.hessian;
         for (int it = 0;; ++it) {
+            // Near the optimum the exact Hessian gives Newton's quadratic convergence,
+            // where the tip-space one (no speed-term curvature) is only linear.
+            if (options_.exact_hessian_kkt > 0 && it > 0 && st.kkt < options_.exact_hessian_kkt)
+                hessian_ = Hessian::Exact;
             const double cost = linearise(ocp);
             st.cost = cost;
             st.kkt = kkt_residual();
@@ -108,6 +113,7 @@ private:
     StageData data_;
     VecX x0_;
     double mu_ = 1.0;  // merit penalty
+    Hessian hessian_ = Hessian::TipSpace;  // of this iteration
     bool initialised_ = false;
 
     double* x(std::vector<double>& v, int k) { return v.data() + k * NX; }
@@ -129,11 +135,11 @@ private:
 
     void integrate(const Ocp& ocp, const double* xk, const double* uk, bool derivatives, StageResult& out) {
         if (ocp.integrator == Integrator::Discrete) {
-            integrator_.stage(data_, xk, uk, ocp.hessian, derivatives, out);
+            integrator_.stage(data_, xk, uk, hessian_, derivatives, out);
             return;
         }
         if (!cvodes_) cvodes_ = std::make_unique<CvodesIntegrator>(m_);
-        cvodes_->stage(data_, xk, uk, ocp.hessian, out);  // always with derivatives
+        cvodes_->stage(data_, xk, uk, hessian_, out);  // always with derivatives
     }
 
     // J at the trajectories (X, U), every stage's result into `stages`; with
@@ -146,7 +152,7 @@ private:
             J += stages[k].cost;
         }
         double phi;
-        terminal_cost(data_, x(X, N_), ocp.hessian, derivatives, phi, gN_, HN_);
+        terminal_cost(data_, x(X, N_), hessian_, derivatives, phi, gN_, HN_);
         return J + phi;
     }
 
