@@ -277,6 +277,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     ocp.u_lower.assign(nu, -o.u_bound);
     ocp.u_upper.assign(nu, o.u_bound);
     ocp.p[m.p_sigma] = o.sigma;
+    if (m.p_vref >= 0) ocp.p[m.p_vref] = o.v_ref;
     for (int k = 0; k < nt; ++k) {
         ocp.p[m.p_sm + k] = o.Sm;
         ocp.p[m.p_smf + k] = o.Smf;
@@ -324,6 +325,15 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         arbitration.update(0.0, x.data(), tips.data(), x[m.nlinks + 1], qh.data(), ocp.holds, ocp.p);
     }
 
+    // A predicted-Qh model (qh = predicted) carries Qh as states: every prediction
+    // starts from the measured Qh (clamped, under arbitration) with its clock at zero.
+    auto seed_qh = [&](std::vector<double>& state) {
+        if (m.x_qh < 0) return;
+        for (int k = 0; k <= nt; ++k) state[m.x_qh + k] = qh[k];
+        state[m.x_qh + nt + 1] = 0.0;
+    };
+    seed_qh(x);
+
     // A converged solve before the first update (spec section 7: without it RTI
     // leaves the reference at once), handed to the closed-loop optimiser.
     auto solver = make_optimizer(o.optimizer, m, o.stages, o.optimizer_options ? &*o.optimizer_options : nullptr);
@@ -356,6 +366,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         if (o.release == Release::Arbitrated)
             arbitration.update(t, x.data(), tips.data(), x[m.nlinks + 1], qh.data(), ocp.holds, ocp.p);
 
+        seed_qh(x);
         const SolveStats st = solver->solve(ocp, x.data());
         ++r.updates;
         iterations += st.iterations;

@@ -88,6 +88,9 @@ struct ClimbResult {
     std::vector<ClimbTraceRow> trace;
 };
 
+// `model` is a frozen-Qh robot (patent10: Qh a parameter, the patent's rule) or
+// its predicted-Qh variant (patent10_qhp, qh = predicted: Qh states seeded from
+// the measured Qh at every update, v_ref set from the options).
 ClimbResult climb(const climb_model& model, const std::vector<WallHold>& wall, const ClimbOptions& options);
 
 }  // namespace climb::solver

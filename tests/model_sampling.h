@@ -29,7 +29,8 @@ public:
         for (int i = 0; i < m_.nlinks; ++i) s.x[i] += uniform(-0.3, 0.3);
         s.x[m_.nlinks] += uniform(-0.1, 0.1);
         s.x[m_.nlinks + 1] += uniform(-0.1, 0.1);
-        for (int i = m_.nq; i < m_.nx; ++i) s.x[i] = uniform(-1, 1);  // actual speeds of a lag model
+        for (int i = m_.nq; i < m_.nx; ++i) s.x[i] = uniform(-1, 1);  // lag model: actual speeds; predicted Qh: z
+        if (m_.x_qh >= 0) s.x[m_.x_qh + m_.ntips + 1] = uniform(0, 1);  // s: time into a 1 s prediction
         for (int i = 0; i < m_.nu; ++i) s.u.push_back(uniform(-2, 2));
         for (int i = 0; i < m_.nx; ++i) s.lambda.push_back(uniform(-1, 1));
 
@@ -44,6 +45,7 @@ public:
         }
         for (int i = 0; i < m_.nu; ++i) s.p[m_.p_su + i] = uniform(0.1, 2);
         s.p[m_.p_sigma] = uniform(50, 150);
+        if (m_.p_vref >= 0) s.p[m_.p_vref] = uniform(0, 0.3);
 
         std::vector<double> tips(2 * m_.ntips);
         m_.tips(s.x.data(), tips.data());

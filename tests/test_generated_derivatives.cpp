@@ -232,7 +232,8 @@ INSTANTIATE_TEST_SUITE_P(AllRobots, GeneratedDerivatives, testing::ValuesIn(case
 // The discrete step against the exact flow of each dynamics model.
 TEST(GeneratedStep, KinematicStepIsTheExactFlow) {
     for (const climb_model* m : climbtest::all_models()) {
-        if (m->dynamics != CLIMB_DYNAMICS_KINEMATIC) continue;
+        // A predicted-Qh model integrates z' = -v_k,y(x, u) by RK4: tests/test_qh_predicted.cpp.
+        if (m->dynamics != CLIMB_DYNAMICS_KINEMATIC || m->x_qh >= 0) continue;
         climbtest::Sampler sampler(*m, 7);
         for (int i = 0; i < 100; ++i) {
             const Sample s = sampler.draw(1, Masks::AllLimbs);

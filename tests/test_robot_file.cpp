@@ -1,4 +1,4 @@
-// Robot files: the three shipped robots load with the right values, and every broken
+// Robot files: the shipped robots load with the right values, and every broken
 // fixture in tests/robots_broken/ fails with the exact file, line and field.
 #include "robot_description.h"
 
@@ -97,6 +97,16 @@ TEST(RobotFile, LoadsPatent10) {
     expect_patent10_geometry(robot);
     EXPECT_EQ(robot.dynamics, DynamicsModel::Kinematic);
     EXPECT_EQ(robot.substeps, 1);
+    EXPECT_EQ(robot.qh, QhModel::Frozen);
+}
+
+TEST(RobotFile, LoadsPatent10Qhp) {
+    const RobotDescription robot = load_robot(robot_path("patent10_qhp.yaml"));
+    EXPECT_EQ(robot.name, "patent10_qhp");
+    expect_patent10_geometry(robot);
+    EXPECT_EQ(robot.dynamics, DynamicsModel::Kinematic);
+    EXPECT_EQ(robot.qh, QhModel::Predicted);
+    EXPECT_EQ(robot.substeps, 1);
 }
 
 TEST(RobotFile, LoadsPatent10Lag) {
@@ -106,6 +116,7 @@ TEST(RobotFile, LoadsPatent10Lag) {
     EXPECT_EQ(robot.dynamics, DynamicsModel::ActuatorLag);
     EXPECT_DOUBLE_EQ(robot.tau, 0.05);
     EXPECT_EQ(robot.substeps, 2);
+    EXPECT_EQ(robot.qh, QhModel::Frozen);
 }
 
 TEST(RobotFile, LoadsQuad8) {
@@ -125,7 +136,7 @@ TEST(RobotFile, LoadsQuad8) {
 }
 
 TEST(RobotFile, ShippedRobotsAreAlreadyParentFirst) {
-    for (const char* name : {"patent10.yaml", "patent10_lag.yaml", "quad8.yaml"}) {
+    for (const char* name : {"patent10.yaml", "patent10_lag.yaml", "patent10_qhp.yaml", "quad8.yaml"}) {
         const RobotDescription robot = load_robot(robot_path(name));
         const std::vector<int> order = links_parent_first(robot);
         expect_parent_first(robot, order);
@@ -262,6 +273,8 @@ const BrokenCase kBrokenCases[] = {
     {"unknown_model.yaml", 7, "dynamics.model", "unknown model 'rigid_body'"},
     {"substeps_zero.yaml", 8, "dynamics.substeps", "must be >= 1, got 0"},
     {"substeps_fraction.yaml", 7, "dynamics.substeps", "expected an integer, got '1.5'"},
+    {"qh_predicted_with_lag.yaml", 9, "dynamics.qh", "predicted is only supported for model kinematic"},
+    {"qh_unknown.yaml", 7, "dynamics.qh", "unknown qh 'integrated' (expected frozen or predicted)"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, BrokenRobotFile, testing::ValuesIn(kBrokenCases),

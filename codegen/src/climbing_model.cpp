@@ -28,17 +28,26 @@ std::string upper(std::string s) {
 }  // namespace
 
 ClimbingModel::ClimbingModel(const RobotDescription& robot) : robot_(robot) {
+    const bool predicted = robot.qh == QhModel::Predicted;
+    if (predicted && robot.dynamics != DynamicsModel::Kinematic)
+        throw std::invalid_argument("ClimbingModel: predicted Qh needs kinematic dynamics");
+    const int nt = ntips();
     nq_ = robot.n_config();
     nu_ = nq_;
     nx_ = robot.dynamics == DynamicsModel::ActuatorLag ? 2 * nq_ : nq_;
-    const int nt = ntips();
+    // Predicted Qh: z (one per tip and the waist), then s, after phi and the waist.
+    x_qh_ = predicted ? nx_ : -1;
+    if (predicted) nx_ += nt + 2;
+    // The Qh block stays in p for every model (a predicted model's cost does not
+    // read it), so every other offset is the frozen model's; v_ref comes last.
     layout_.qh = 0;
     layout_.sm = layout_.qh + nt + 1;
     layout_.smf = layout_.sm + nt;
     layout_.sh = layout_.smf + nt;
     layout_.su = layout_.sh + nt + 1;
     layout_.sigma = layout_.su + nu_;
-    layout_.np = layout_.sigma + 1;
+    layout_.vref = predicted ? layout_.sigma + 1 : -1;
+    layout_.np = (predicted ? layout_.vref : layout_.sigma) + 1;
 
     x_ = inputs(g_, "x", nx_);
     u_ = inputs(g_, "u", nu_);
@@ -99,8 +108,33 @@ ClimbingModel::Vec ClimbingModel::configuration_speed(const Vec& x, const Vec& u
     return Vec(x.begin() + nq_, x.begin() + 2 * nq_);
 }
 
+ClimbingModel::Vec ClimbingModel::vertical_speeds(const Vec& x, const Vec& qdot) {
+    const Vec t = tips(x);
+    const Vec q(x.begin(), x.begin() + nq_);
+    Vec tip_y;
+    for (int k = 0; k < ntips(); ++k) tip_y.push_back(t[2 * k + 1]);
+    // v_k,y = (d p_k,y / d q) qdot: one forward sweep in the direction qdot. x may be
+    // any expressions (an RK4 stage): the sweep seeds q itself, not the inputs below it.
+    Vec vy = forward(g_, tip_y, q, qdot);
+    vy.push_back(qdot[nq_ - 1]);
+    return vy;
+}
+
+int ClimbingModel::qh_weight(const Vec& x, int k) {
+    if (x_qh_ < 0) return p_[layout_.qh + k];
+    const int s = x[x_qh_ + ntips() + 1];
+    return g_.add(x[x_qh_ + k], g_.mul(p_[layout_.vref], s));
+}
+
 ClimbingModel::Vec ClimbingModel::dynamics(const Vec& x, const Vec& u) {
-    if (robot_.dynamics == DynamicsModel::Kinematic) return u;  // xdot = u
+    if (robot_.dynamics == DynamicsModel::Kinematic) {
+        if (x_qh_ < 0) return u;  // xdot = u
+        // [phi, waist]' = u, z_k' = -v_k,y, s' = 1
+        Vec f = u;
+        for (int v : vertical_speeds(x, u)) f.push_back(g_.neg(v));
+        f.push_back(g_.one());
+        return f;
+    }
     Vec f = configuration_speed(x, u);
     const int inv_tau = g_.constant(1.0 / robot_.tau);
     for (int i = 0; i < nq_; ++i) f.push_back(g_.mul(inv_tau, g_.sub(u[i], x[nq_ + i])));
@@ -146,20 +180,16 @@ int ClimbingModel::well(int tip, int px, int py, std::vector<int> derivative) {
 
 int ClimbingModel::stage_cost(const Vec& x, const Vec& u) {
     const Vec t = tips(x);
-    const Vec q(x.begin(), x.begin() + nq_);
-    const Vec qdot = configuration_speed(x, u);
-    Vec tip_y;
-    for (int k = 0; k < ntips(); ++k) tip_y.push_back(t[2 * k + 1]);
-    // v_k,y = (d p_k,y / d q) qdot: one forward sweep in the direction qdot.
-    const Vec vy = forward(g_, tip_y, q, qdot);
+    // v_k,y and, last, the waist's vertical speed qdot_wy.
+    const Vec vy = vertical_speeds(x, configuration_speed(x, u));
 
     int l = g_.zero();
     for (int k = 0; k < ntips(); ++k) {
         l = g_.add(l, g_.mul(p_[layout_.sm + k], well(k, t[2 * k], t[2 * k + 1])));
-        l = g_.sub(l, g_.mul(g_.mul(p_[layout_.sh + k], p_[layout_.qh + k]), vy[k]));
+        l = g_.sub(l, g_.mul(g_.mul(p_[layout_.sh + k], qh_weight(x, k)), vy[k]));
     }
     const int waist = ntips();
-    l = g_.sub(l, g_.mul(g_.mul(p_[layout_.sh + waist], p_[layout_.qh + waist]), qdot[nq_ - 1]));
+    l = g_.sub(l, g_.mul(g_.mul(p_[layout_.sh + waist], qh_weight(x, waist)), vy[waist]));
     for (int i = 0; i < nu_; ++i) l = g_.add(l, g_.mul(p_[layout_.su + i], g_.mul(u[i], u[i])));
     return l;
 }
@@ -373,12 +403,14 @@ GeneratedRobot generate_robot(const RobotDescription& robot, const std::string& 
       << "#define " << U << "_NLINKS " << nl << "\n"
       << "#define " << U << "_NTIPS " << model.ntips() << "\n"
       << "#define " << U << "_NP " << pl.np << "\n"
+      << "#define " << U << "_X_QH " << model.x_qh() << "\n"
       << "#define " << U << "_P_QH " << pl.qh << "\n"
       << "#define " << U << "_P_SM " << pl.sm << "\n"
       << "#define " << U << "_P_SMF " << pl.smf << "\n"
       << "#define " << U << "_P_SH " << pl.sh << "\n"
       << "#define " << U << "_P_SU " << pl.su << "\n"
-      << "#define " << U << "_P_SIGMA " << pl.sigma << "\n\n"
+      << "#define " << U << "_P_SIGMA " << pl.sigma << "\n"
+      << "#define " << U << "_P_VREF " << pl.vref << "\n\n"
       << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
       << "extern const climb_model climb_model_" << N << ";\n\n";
     for (const CFunction& f : model.functions()) h << c_prototype(f) << ";\n";
@@ -424,7 +456,9 @@ GeneratedRobot generate_robot(const RobotDescription& robot, const std::string& 
       << "    " << c_string(N) << ", " << c_string(fnv1a(source_text)) << ",\n"
       << "    " << (robot.dynamics == DynamicsModel::Kinematic ? "CLIMB_DYNAMICS_KINEMATIC" : "CLIMB_DYNAMICS_ACTUATOR_LAG") << ",\n"
       << "    " << U << "_NX, " << U << "_NU, " << U << "_NQ, " << U << "_NLINKS, " << U << "_NTIPS, " << U << "_NP,\n"
-      << "    " << U << "_P_QH, " << U << "_P_SM, " << U << "_P_SMF, " << U << "_P_SH, " << U << "_P_SU, " << U << "_P_SIGMA,\n"
+      << "    " << U << "_X_QH,\n"
+      << "    " << U << "_P_QH, " << U << "_P_SM, " << U << "_P_SMF, " << U << "_P_SH, " << U << "_P_SU, " << U << "_P_SIGMA, "
+      << U << "_P_VREF,\n"
       << "    link_names, link_parent, link_length, tip_names, tip_link, x_nominal, x_lower, x_upper,\n";
     for (std::size_t i = 0; i < model.functions().size(); ++i)
         c << "    " << model.functions()[i].name << (i + 1 < model.functions().size() ? ",\n" : "\n");

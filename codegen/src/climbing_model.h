@@ -14,8 +14,9 @@
 
 namespace climb::codegen {
 
+// Offsets of the parameter blocks in p; vref is -1 unless Qh is predicted.
 struct ParamLayout {
-    int qh, sm, smf, sh, su, sigma, np;
+    int qh, sm, smf, sh, su, sigma, vref, np;
 };
 
 class ClimbingModel {
@@ -26,6 +27,8 @@ public:
     int nx() const { return nx_; }
     int nu() const { return nu_; }
     int nq() const { return nq_; }
+    // Offset of the predicted weights z (ntips+1 entries, then s) in x; -1 when Qh is frozen.
+    int x_qh() const { return x_qh_; }
     int ntips() const { return static_cast<int>(robot_.tips.size()); }
     const ParamLayout& params() const { return layout_; }
     const Graph& graph() const { return g_; }
@@ -40,6 +43,10 @@ private:
     Vec tips(const Vec& x);
     Vec link_points(const Vec& x);
     Vec configuration_speed(const Vec& x, const Vec& u);
+    // v_k,y (k < ntips) and the waist's vertical speed (index ntips), from qdot.
+    Vec vertical_speeds(const Vec& x, const Vec& qdot);
+    // The speed-lag weight Qh_k in the cost: a parameter, or z_k + v_ref s.
+    int qh_weight(const Vec& x, int k);
     Vec dynamics(const Vec& x, const Vec& u);
     Vec discrete_step(const Vec& x, const Vec& u, int h);
     int well(int tip, int px, int py, std::vector<int> derivative = {});
@@ -55,7 +62,7 @@ private:
     static Outputs join(std::initializer_list<Outputs> parts);
 
     RobotDescription robot_;
-    int nx_, nu_, nq_;
+    int nx_, nu_, nq_, x_qh_;
     ParamLayout layout_;
     Graph g_;
     int well_kernel_;

@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
                 const ClimbingModel model(desc);
                 std::cout << f << ": robot " << desc.name << ", " << desc.links.size() << " links, "
                           << desc.tips.size() << " tips, nx " << model.nx() << ", nu " << model.nu()
-                          << ", np " << model.params().np << ", " << model.graph().size()
+                          << ", np " << model.params().np
+                          << (desc.qh == QhModel::Predicted ? ", Qh predicted" : "") << ", " << model.graph().size()
                           << " expression nodes, " << model.functions().size() << " functions\n";
             }
         }

@@ -237,7 +237,7 @@ private:
     }
 
     void read_dynamics(const Entry& e, RobotDescription& robot) const {
-        const Fields dynamics = fields(e, {"model", "tau", "substeps"});
+        const Fields dynamics = fields(e, {"model", "tau", "substeps", "qh"});
         if (const auto model = find(dynamics, "model")) {
             const std::string name = string(*model);
             if (name == "kinematic") {
@@ -260,6 +260,20 @@ private:
             robot.substeps = integer(*substeps);
             if (robot.substeps < 1) {
                 fail(*substeps, "must be >= 1, got " + std::to_string(robot.substeps));
+            }
+        }
+        if (const auto qh = find(dynamics, "qh")) {
+            const std::string name = string(*qh);
+            if (name == "frozen") {
+                robot.qh = QhModel::Frozen;
+            } else if (name == "predicted") {
+                robot.qh = QhModel::Predicted;
+            } else {
+                fail(*qh, "unknown qh '" + name + "' (expected frozen or predicted)");
+            }
+            // The predicted weights integrate the tip speeds; only xdot = u builds them from u.
+            if (robot.qh == QhModel::Predicted && robot.dynamics != DynamicsModel::Kinematic) {
+                fail(*qh, "predicted is only supported for model kinematic");
             }
         }
     }

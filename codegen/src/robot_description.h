@@ -31,6 +31,13 @@ enum class DynamicsModel {
     ActuatorLag,  // x = [phi, base, v], u = commanded v, vdot = (u - v) / tau
 };
 
+// How the speed-lag weights Qh_k (k = 0..ntips, ntips the waist) enter the OCP.
+enum class QhModel {
+    Frozen,     // parameters p, constant over one prediction (the patent's p(t))
+    Predicted,  // states z (ntips+1) and s appended to x: z_k' = -v_k,y, s' = 1, and
+                // Qh_k(tau) = z_k + v_ref s in the cost (kinematic dynamics only)
+};
+
 struct RobotDescription {
     std::string name;          // C identifier: [A-Za-z_][A-Za-z0-9_]*
     std::string source_file;   // path it was read from (for messages)
@@ -41,6 +48,7 @@ struct RobotDescription {
     DynamicsModel dynamics = DynamicsModel::Kinematic;
     double tau = 0.0;          // s, > 0 for ActuatorLag
     int substeps = 1;          // RK4 substeps of the generated discrete step, >= 1
+    QhModel qh = QhModel::Frozen;
 
     int n_config() const { return static_cast<int>(links.size()) + 2; }  // phi..., base x, y
 };

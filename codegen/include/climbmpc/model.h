@@ -7,6 +7,22 @@
  *  - x (nx): joint angles phi (nlinks, each relative to its parent link; links on
  *    the waist absolute, from +x, CCW), waist position (x, y), then for dynamics
  *    with an actuator lag the actual speeds of those nq = nlinks + 2 coordinates.
+ *    phi and the waist always come first: x[nlinks + 1] is the waist y.
+ *  - Speed-lag weights Qh_k (k = 0..ntips, ntips the waist): "frozen" (the patent's
+ *    and the default) reads them from p, constant over one prediction, and has
+ *    x_qh = -1, p_vref = -1. "predicted" (robot file `dynamics: qh: predicted`,
+ *    kinematic dynamics only) predicts them as states appended after the waist:
+ *        x = [phi (nlinks), waist (2), z (ntips+1), s],   x_qh = nq = offset of z,
+ *        z_k' = -v_k,y (z_ntips' = -qdot_wy),   s' = 1 (time into the prediction),
+ *        Qh_k(tau) = z_k + v_ref s             (v_ref = p[p_vref]),
+ *    so a prediction starts from z = the measured Qh and s = 0. The dynamics then
+ *    depend on x (through v_k,y) and the discrete step is RK4 with the robot file's
+ *    substeps. z and s have nominal 0 and no bounds. The Qh block of p is kept at
+ *    the same offset (every other offset equals the frozen model's) but the cost
+ *    of a predicted model does not read it; v_ref is appended as the last entry.
+ *    Tip Jacobians have zero columns for z and s; the tip-space Hessians have
+ *    zero rows and columns for them (they, like the frozen model's Sh term
+ *    curvature, leave out the bilinear speed-reward terms).
  *  - u (nu = nq): joint speeds and waist velocity (commanded, for a lag model).
  *  - Matrices are column-major (Eigen's default): M[r + rows * c].
  *  - Tips are limb ends in robot-file order, k = 0..ntips-1; index ntips in the
@@ -16,12 +32,14 @@
  *    spec's field where every limb sees every hold). mask is stored as a double
  *    holding an integer < 2^32.
  *  - p (np): the cost parameters, at the offsets in the table:
- *        Qh[ntips+1] Sm[ntips] Smf[ntips] Sh[ntips+1] Su[nu] sigma
+ *        Qh[ntips+1] Sm[ntips] Smf[ntips] Sh[ntips+1] Su[nu] sigma [v_ref]
+ *    (v_ref only for a predicted-Qh model, where Qh is unused; see above).
  *
  * Cost (shared/spec/climbing-nmpc.md section 3), with qdot the configuration speed
  * (u for the kinematic model, the speed states for a lag model):
  *    l(x,u,p) = sum_k Sm_k W_k(p_k(x)) - sum_k Sh_k Qh_k v_k,y - Sh_w Qh_w qdot_wy
  *               + sum_i Su_i u_i^2,      v_k,y = (d p_k,y / d x) qdot
+ *    (Qh_k = p[p_qh + k] frozen, z_k + v_ref s predicted)
  *    Phi(x,p) = sum_k Smf_k W_k(p_k(x))
  *    W_k(px,py) = sum_{j: mask_j has bit k} (1 - s_j / (1 + sigma |p - h_j|^2))^2
  */
@@ -41,15 +59,17 @@ typedef struct climb_model {
     const char *source_hash; /* FNV-1a of the robot file: changes when the robot does */
     climb_dynamics dynamics;
     int nx, nu, nq, nlinks, ntips, np;
-    /* offsets of the parameter blocks in p */
-    int p_qh, p_sm, p_smf, p_sh, p_su, p_sigma;
+    /* offset of the predicted weights z (ntips+1, then s) in x; -1 when Qh is frozen */
+    int x_qh;
+    /* offsets of the parameter blocks in p; p_vref is -1 when Qh is frozen */
+    int p_qh, p_sm, p_smf, p_sh, p_su, p_sigma, p_vref;
 
     const char *const *link_names;  /* nlinks */
     const int *link_parent;         /* nlinks, -1 = waist */
     const double *link_length;      /* nlinks */
     const char *const *tip_names;   /* ntips */
     const int *tip_link;            /* ntips */
-    const double *x_nominal;        /* nx: the nominal start pose, speeds zero */
+    const double *x_nominal;        /* nx: the nominal start pose, speeds (and z, s) zero */
     const double *x_lower;          /* nx: joint-angle limits; -INFINITY where none */
     const double *x_upper;          /* nx */
 
