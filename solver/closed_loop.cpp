@@ -336,7 +336,9 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
 
     // A converged solve before the first update (spec section 7: without it RTI
     // leaves the reference at once), handed to the closed-loop optimiser.
-    auto solver = make_optimizer(o.optimizer, m, o.stages, o.optimizer_options ? &*o.optimizer_options : nullptr);
+    OptimizerOptions solver_options = o.optimizer_options ? *o.optimizer_options : default_options(o.optimizer);
+    if (solver_options.shift_fraction <= 0) solver_options.shift_fraction = o.dt_ctrl / ocp.stage_length();
+    auto solver = make_optimizer(o.optimizer, m, o.stages, &solver_options);
     // It always predicts with the discrete integrator: a start is a start, and with
     // CVODES a converged solve costs minutes.
     {

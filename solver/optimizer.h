@@ -15,9 +15,11 @@
 namespace climb::solver {
 
 enum class WarmStart {
-    Keep,   // start from the previous solution as it is (spec section 7: best for RTI)
-    Shift,  // move it one stage forward in time, repeating the last input
+    Keep,        // start from the previous solution as it is (spec section 7: best for RTI)
+    Shift,       // move it one stage forward in time, repeating the last input
+    Fractional,  // move it forward by shift_fraction of a stage (the update period), interpolating
 };
+const char* to_string(WarmStart w);
 
 struct OptimizerOptions {
     int max_iterations = 50;         // SQP iterations per update, at most
@@ -25,6 +27,7 @@ struct OptimizerOptions {
     double kkt_tolerance = 1e-8;     // converged below this
     double on_demand_kkt = 0.0;      // > 0: past min_iterations, stop once the KKT residual is below it
     WarmStart warm_start = WarmStart::Keep;
+    double shift_fraction = 0.0;     // Fractional: dt_ctrl / stage length (the closed loop sets it when 0)
     double regularisation = 0.0;     // added to every input-block diagonal of the QP
     int max_line_search_cuts = 12;   // halvings of the step before giving up
     double qp_tolerance = 1e-9;      // interior point: complementarity and step (inf-norm)

@@ -21,6 +21,15 @@ std::unique_ptr<Optimizer> make_sqp(const climb_model& m, int stages, const Opti
 
 }  // namespace
 
+const char* to_string(WarmStart w) {
+    switch (w) {
+        case WarmStart::Keep: return "keep";
+        case WarmStart::Shift: return "shift";
+        case WarmStart::Fractional: return "fractional";
+    }
+    return "?";
+}
+
 std::vector<std::string> optimizer_names() { return {"rti", "sqp"}; }
 
 OptimizerOptions default_options(const std::string& name) {

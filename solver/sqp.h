@@ -55,7 +55,9 @@ public:
         SolveStats st;
         if (ocp.model != &m_ || ocp.stages != N_) throw std::invalid_argument("Sqp::solve: OCP of another model or horizon");
         if (!initialised_) initial_guess(ocp, x0);
-        else if (options_.warm_start == WarmStart::Shift) shift(ocp);
+        else if (options_.warm_start == WarmStart::Shift) shift(ocp, 1.0);
+        else if (options_.warm_start == WarmStart::Fractional && options_.shift_fraction > 0)
+            shift(ocp, std::min(options_.shift_fraction, 1.0));
         data_ = StageData{&m_, ocp.p.data(), ocp.holds.data(), ocp.n_holds(), ocp.stage_length()};
         x0_ = Eigen::Map<const VecX>(x0);
 
@@ -126,11 +128,20 @@ private:
         initialised_ = true;
     }
 
-    void shift(const Ocp& ocp) {
-        std::copy(X_.begin() + NX, X_.end(), X_.begin());
-        std::copy(U_.begin() + NU, U_.end(), U_.begin());
-        StageData d{&m_, ocp.p.data(), ocp.holds.data(), ocp.n_holds(), ocp.stage_length()};
-        m_.step(x(X_, N_ - 1), u(U_, N_ - 1), d.h, x(X_, N_));
+    // The plan moved forward by `fraction` of a stage: linear interpolation between
+    // stages (states and inputs), the last input repeated, the end state re-predicted.
+    void shift(const Ocp& ocp, double fraction) {
+        for (int k = 0; k < N_; ++k) {
+            double* xk = x(X_, k);
+            const double* xn = x(X_, k + 1);
+            for (int i = 0; i < NX; ++i) xk[i] += fraction * (xn[i] - xk[i]);
+            if (k + 1 < N_) {
+                double* uk = u(U_, k);
+                const double* un = u(U_, k + 1);
+                for (int i = 0; i < NU; ++i) uk[i] += fraction * (un[i] - uk[i]);
+            }
+        }
+        m_.step(x(X_, N_ - 1), u(U_, N_ - 1), ocp.stage_length(), x(X_, N_));
     }
 
     void integrate(const Ocp& ocp, const double* xk, const double* uk, bool derivatives, StageResult& out) {

@@ -30,28 +30,46 @@ std::vector<WallHold> grid_wall(int holds) {
 }
 
 struct Row {
-    std::string solver, integrator;
+    std::string solver, integrator, warm_start, robot;
     int stages, holds;
     double median_ms, p95_ms, max_ms, iterations;
     int updates;
+    bool climbed;
 };
 
-Row measure(const climb_model& m, const std::string& solver, Integrator integrator, int stages, int holds,
-            double seconds, double dt) {
+struct Setup {
+    std::string solver = "rti";
+    Integrator integrator = Integrator::Discrete;
+    WarmStart warm_start = WarmStart::Keep;
+    int stages = 20, holds = 70;
+    double seconds = 60.0;
+};
+
+Row measure(const climb_model& m, const Setup& s, double dt) {
     ClimbOptions o;
-    o.optimizer = solver;
-    o.integrator = integrator;
-    o.stages = stages;
+    o.optimizer = s.solver;
+    OptimizerOptions oo = default_options(s.solver);
+    oo.warm_start = s.warm_start;
+    o.optimizer_options = oo;
+    o.integrator = s.integrator;
+    o.stages = s.stages;
     o.dt_ctrl = dt;
-    o.time_limit = seconds;
-    const ClimbResult r = climb::solver::climb(m, grid_wall(holds), o);
-    return {solver, integrator == Integrator::Discrete ? "discrete" : "cvodes", stages, holds, r.solve_time.median,
-            r.solve_time.p95, r.solve_time.max, r.mean_iterations, r.updates};
+    o.time_limit = s.seconds;
+    const ClimbResult r = climb::solver::climb(m, grid_wall(s.holds), o);
+    return {s.solver, s.integrator == Integrator::Discrete ? "discrete" : "cvodes", to_string(s.warm_start), m.name,
+            s.stages, s.holds, r.solve_time.median, r.solve_time.p95, r.solve_time.max, r.mean_iterations, r.updates,
+            r.metrics.climbed};
+}
+
+void header() {
+    std::printf("%-6s %-9s %-10s %-13s %6s %6s %10s %10s %10s %7s %8s %s\n", "solver", "integr.", "warm", "robot",
+                "stages", "holds", "median_ms", "p95_ms", "max_ms", "iters", "updates", "climbed");
 }
 
 void print(const Row& r) {
-    std::printf("%-6s %-9s %6d %6d %10.3f %10.3f %10.3f %10.2f %8d\n", r.solver.c_str(), r.integrator.c_str(), r.stages,
-                r.holds, r.median_ms, r.p95_ms, r.max_ms, r.iterations, r.updates);
+    std::printf("%-6s %-9s %-10s %-13s %6d %6d %10.3f %10.3f %10.3f %7.2f %8d %s\n", r.solver.c_str(),
+                r.integrator.c_str(), r.warm_start.c_str(), r.robot.c_str(), r.stages, r.holds, r.median_ms, r.p95_ms,
+                r.max_ms, r.iterations, r.updates, r.climbed ? "yes" : "no");
     std::fflush(stdout);
 }
 
@@ -74,11 +92,11 @@ void fit(const std::vector<double>& x, const std::vector<double>& y, double& a, 
 int main(int argc, char** argv) {
     CLI::App app{"climb-bench-solvers: per-update solve times over closed-loop climbs"};
     std::string csv, robot = "patent10";
-    double seconds = 10.0, dt = 0.01;
+    double seconds = 60.0, dt = 0.01;
     bool quick = false;
     app.add_option("--csv", csv, "also write the rows to this CSV file");
     app.add_option("--robot", robot, "robot")->capture_default_str();
-    app.add_option("--seconds", seconds, "simulated seconds of climbing per measurement (rti)")->capture_default_str();
+    app.add_option("--seconds", seconds, "time limit of the whole-climb measurements (s)")->capture_default_str();
     app.add_option("--dt", dt, "control period (s)")->capture_default_str();
     app.add_flag("--quick", quick, "short runs (a smoke test of the program)");
     CLI11_PARSE(app, argc, argv);
@@ -87,28 +105,38 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "climb-bench-solvers: unknown robot '%s'\n", robot.c_str());
         return 2;
     }
-    if (quick) seconds = 0.5;
 
     std::vector<Row> rows;
-    std::printf("%-6s %-9s %6s %6s %10s %10s %10s %10s %8s\n", "solver", "integr.", "stages", "holds", "median_ms",
-                "p95_ms", "max_ms", "iters", "updates");
-    // Every solver and integrator on the reference scenario. Converged SQP and the
-    // CVODES integrator are slow: they run over a shorter stretch of the climb.
-    rows.push_back(measure(*m, "rti", Integrator::Discrete, 20, 70, seconds, dt));
-    print(rows.back());
-    rows.push_back(measure(*m, "sqp", Integrator::Discrete, 20, 70, std::min(seconds, 2.0), dt));
-    print(rows.back());
-    rows.push_back(measure(*m, "rti", Integrator::Cvodes, 20, 70, std::min(seconds, quick ? 0.05 : 0.3), dt));
-    print(rows.back());
-    // sqp with cvodes is not measured: one converged solve (hundreds of iterations,
-    // 20 CVODES stages each plus line searches) takes minutes with Debian's SUNDIALS.
-    std::printf("%-6s %-9s %6d %6d %10s   (not measured: a converged solve takes minutes)\n", "sqp", "cvodes", 20, 70, "-");
+    auto run = [&](const climb_model& model, const Setup& setup) {
+        rows.push_back(measure(model, setup, dt));
+        print(rows.back());
+    };
+    const climb_model* predicted = climb_model_find((robot + "_qhp").c_str());
+    const double whole = quick ? 0.5 : seconds;  // until the goal, or the time limit
+    header();
+    // Every solver and integrator on the reference scenario, over a whole climb. The
+    // CVODES integrator is slow (Debian's SUNDIALS, tolerances 1e-10): a short stretch.
+    run(*m, {"rti", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
+    run(*m, {"sqp", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
+    run(*m, {"rti", Integrator::Cvodes, WarmStart::Keep, 20, 70, quick ? 0.02 : 0.3});
+    run(*m, {"sqp", Integrator::Cvodes, WarmStart::Keep, 20, 70, quick ? 0.02 : 0.1});
 
-    std::printf("\nrti: growth with the number of stages (70 holds) and of holds (20 stages)\n");
+    std::printf("\nrti: warm starts (spec section 7), and Qh predicted as states (%s)\n",
+                predicted ? predicted->name : "no such robot");
+    header();
+    run(*m, {"rti", Integrator::Discrete, WarmStart::Shift, 20, 70, whole});
+    run(*m, {"rti", Integrator::Discrete, WarmStart::Fractional, 20, 70, whole});
+    if (predicted) {
+        run(*predicted, {"rti", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
+        run(*predicted, {"sqp", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
+    }
+
+    std::printf("\nrti: growth with the number of stages (70 holds) and of holds (20 stages), first %.0f s\n",
+                std::min(seconds, 10.0));
+    header();
     std::vector<double> xs, ys;
     for (int stages : {10, 20, 40, 80}) {
-        rows.push_back(measure(*m, "rti", Integrator::Discrete, stages, 70, std::min(seconds, 3.0), dt));
-        print(rows.back());
+        run(*m, {"rti", Integrator::Discrete, WarmStart::Keep, stages, 70, std::min(whole, 10.0)});
         xs.push_back(stages);
         ys.push_back(rows.back().median_ms);
     }
@@ -118,8 +146,7 @@ int main(int argc, char** argv) {
     xs.clear();
     ys.clear();
     for (int holds : {20, 70, 200, 400}) {
-        rows.push_back(measure(*m, "rti", Integrator::Discrete, 20, holds, std::min(seconds, 3.0), dt));
-        print(rows.back());
+        run(*m, {"rti", Integrator::Discrete, WarmStart::Keep, 20, holds, std::min(whole, 10.0)});
         xs.push_back(holds);
         ys.push_back(rows.back().median_ms);
     }
@@ -128,10 +155,11 @@ int main(int argc, char** argv) {
 
     if (!csv.empty()) {
         std::ofstream out(csv);
-        out << "solver,integrator,stages,holds,median_ms,p95_ms,max_ms,iterations\n";
+        out << "solver,integrator,stages,holds,median_ms,p95_ms,max_ms,iterations,warm_start,robot,updates,climbed\n";
         for (const Row& r : rows)
             out << r.solver << ',' << r.integrator << ',' << r.stages << ',' << r.holds << ',' << r.median_ms << ','
-                << r.p95_ms << ',' << r.max_ms << ',' << r.iterations << '\n';
+                << r.p95_ms << ',' << r.max_ms << ',' << r.iterations << ',' << r.warm_start << ',' << r.robot << ','
+                << r.updates << ',' << (r.climbed ? "true" : "false") << '\n';
         if (!out) {
             std::fprintf(stderr, "climb-bench-solvers: cannot write %s\n", csv.c_str());
             return 2;
