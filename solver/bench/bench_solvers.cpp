@@ -33,7 +33,7 @@ struct Row {
     std::string solver, integrator, warm_start, robot;
     int stages, holds;
     double median_ms, p95_ms, max_ms, iterations;
-    int updates;
+    int updates, failures;
     bool climbed;
 };
 
@@ -58,18 +58,18 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
     const ClimbResult r = climb::solver::climb(m, grid_wall(s.holds), o);
     return {s.solver, s.integrator == Integrator::Discrete ? "discrete" : "cvodes", to_string(s.warm_start), m.name,
             s.stages, s.holds, r.solve_time.median, r.solve_time.p95, r.solve_time.max, r.mean_iterations, r.updates,
-            r.metrics.climbed};
+            r.solver_failures, r.metrics.climbed};
 }
 
 void header() {
-    std::printf("%-6s %-9s %-10s %-13s %6s %6s %10s %10s %10s %7s %8s %s\n", "solver", "integr.", "warm", "robot",
-                "stages", "holds", "median_ms", "p95_ms", "max_ms", "iters", "updates", "climbed");
+    std::printf("%-6s %-9s %-10s %-13s %6s %6s %10s %10s %10s %7s %8s %8s %s\n", "solver", "integr.", "warm", "robot",
+                "stages", "holds", "median_ms", "p95_ms", "max_ms", "iters", "updates", "failures", "climbed");
 }
 
 void print(const Row& r) {
-    std::printf("%-6s %-9s %-10s %-13s %6d %6d %10.3f %10.3f %10.3f %7.2f %8d %s\n", r.solver.c_str(),
+    std::printf("%-6s %-9s %-10s %-13s %6d %6d %10.3f %10.3f %10.3f %7.2f %8d %8d %s\n", r.solver.c_str(),
                 r.integrator.c_str(), r.warm_start.c_str(), r.robot.c_str(), r.stages, r.holds, r.median_ms, r.p95_ms,
-                r.max_ms, r.iterations, r.updates, r.climbed ? "yes" : "no");
+                r.max_ms, r.iterations, r.updates, r.failures, r.climbed ? "yes" : "no");
     std::fflush(stdout);
 }
 
@@ -155,11 +155,11 @@ int main(int argc, char** argv) {
 
     if (!csv.empty()) {
         std::ofstream out(csv);
-        out << "solver,integrator,stages,holds,median_ms,p95_ms,max_ms,iterations,warm_start,robot,updates,climbed\n";
+        out << "solver,integrator,stages,holds,median_ms,p95_ms,max_ms,iterations,warm_start,robot,updates,failures,climbed\n";
         for (const Row& r : rows)
             out << r.solver << ',' << r.integrator << ',' << r.stages << ',' << r.holds << ',' << r.median_ms << ','
                 << r.p95_ms << ',' << r.max_ms << ',' << r.iterations << ',' << r.warm_start << ',' << r.robot << ','
-                << r.updates << ',' << (r.climbed ? "true" : "false") << '\n';
+                << r.updates << ',' << r.failures << ',' << (r.climbed ? "true" : "false") << '\n';
         if (!out) {
             std::fprintf(stderr, "climb-bench-solvers: cannot write %s\n", csv.c_str());
             return 2;
