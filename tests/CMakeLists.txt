@@ -31,3 +31,11 @@ add_test(NAME generated_c_is_strict_c99_without_allocation
     -DSOURCES=${generated_sources}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/strict_c
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated_c.cmake)
+
+# No allocation in the control loop: a separate executable, because it replaces the
+# C allocator, which AddressSanitizer owns (so not in sanitizer builds).
+if(NOT CLIMB_SANITIZE)
+  add_executable(climb_alloc_tests test_no_allocation.cpp)
+  target_link_libraries(climb_alloc_tests PRIVATE climb_models climb_solver GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(climb_alloc_tests DISCOVERY_TIMEOUT 60)
+endif()
