@@ -24,7 +24,7 @@ struct BoxQpOptions {
     double tolerance = 1e-9;   // on complementarity and on the Newton step (inf-norm)
     double boundary = 0.995;   // fraction-to-the-boundary rule
     double interior = 1e-3;    // how far inside its box an infeasible starting point is put
-    int active_set_passes = 4; // warm-started active-set passes before the interior point (0: none)
+    int active_set_passes = 10; // warm-started active-set passes before the interior point (0: none)
 };
 
 template <int NX, int NU>

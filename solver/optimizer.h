@@ -31,6 +31,7 @@ struct OptimizerOptions {
     double regularisation = 0.0;     // added to every input-block diagonal of the QP
     int max_line_search_cuts = 12;   // halvings of the step before giving up
     double qp_tolerance = 1e-9;      // interior point: complementarity and step (inf-norm)
+    int qp_active_set_passes = 10;   // warm-started active-set passes before the interior point
     double exact_hessian_kkt = 0.0;  // > 0: below this KKT residual, iterate with the exact Hessian
 };
 

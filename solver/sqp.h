@@ -34,6 +34,7 @@ public:
           gN_(NX), HN_(NX * NX) {
         if (m.nx != NX || m.nu != NU) throw std::invalid_argument("Sqp: model sizes differ from the template's");
         qp_.options.tolerance = options.qp_tolerance;
+        qp_.options.active_set_passes = options.qp_active_set_passes;
         for (auto& s : stage_) s.resize(m);
         for (auto& s : trial_) s.resize(m);
     }
