@@ -25,5 +25,5 @@ cp "$build"/generated/*.c "$build"/generated/*.h "$out/generated/"
 "$build/codegen/bench/climb-bench-codegen" \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out="$out/bench_codegen.json" --benchmark_out_format=json | tee "$out/bench_codegen.txt"
-"$build/solver/bench/climb-bench-solvers" --csv "$out/bench_solvers.csv" | tee "$out/bench_solvers.txt"
+"$build/solver/bench/climb-bench-solvers" --repetitions 3 --csv "$out/bench_solvers.csv" | tee "$out/bench_solvers.txt"
 echo "main job: results in $out" >&2

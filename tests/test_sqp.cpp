@@ -145,12 +145,16 @@ TEST_P(SqpLinearQuadratic, ReachesTheKnownOptimum) {
     EXPECT_NEAR(st.cost, lq_objective(ocp.p, x0v, U_opt, N, ocp.stage_length()), 1e-9);
 }
 
-TEST_P(SqpLinearQuadratic, ActiveInputBoundsSatisfyKkt) {
+// Both QP methods: the warm-started active set (default) and the interior point
+// it falls back to (active_set_passes = 0: the interior point alone).
+void expect_active_bounds_satisfy_kkt(const char* name, int active_set_passes) {
     const climb_model m = lq_model();
     const int N = 10;
     const double bound = 0.4;  // the unconstrained optimum wants |u| > 1 at first
     const Ocp ocp = lq_ocp(m, N, bound);
-    Sqp<2, 2> solver(m, N, default_options(GetParam()), GetParam());
+    OptimizerOptions options = default_options(name);
+    options.qp_active_set_passes = active_set_passes;
+    Sqp<2, 2> solver(m, N, options, name);
     const double x0[2] = {-0.5, 0.8};
     SolveStats st;
     for (int update = 0; update < 30; ++update) st = solver.solve(ocp, x0);
@@ -180,6 +184,12 @@ TEST_P(SqpLinearQuadratic, ActiveInputBoundsSatisfyKkt) {
         }
     }
     EXPECT_GE(active, 2) << "the test must have active bounds";
+}
+
+TEST_P(SqpLinearQuadratic, ActiveInputBoundsSatisfyKkt) { expect_active_bounds_satisfy_kkt(GetParam(), 10); }
+
+TEST_P(SqpLinearQuadratic, ActiveInputBoundsSatisfyKktWithTheInteriorPointAlone) {
+    expect_active_bounds_satisfy_kkt(GetParam(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Optimizers, SqpLinearQuadratic, testing::Values("rti", "sqp"));

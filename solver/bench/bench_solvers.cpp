@@ -4,6 +4,7 @@
 // stages and of holds. Prints a table; --csv FILE also writes the rows.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -45,6 +46,8 @@ struct Setup {
     double seconds = 60.0;
 };
 
+int g_repetitions = 1;
+
 Row measure(const climb_model& m, const Setup& s, double dt) {
     ClimbOptions o;
     o.optimizer = s.solver;
@@ -55,7 +58,17 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
     o.stages = s.stages;
     o.dt_ctrl = dt;
     o.time_limit = s.seconds;
-    const ClimbResult r = climb::solver::climb(m, grid_wall(s.holds), o);
+    ClimbResult r = climb::solver::climb(m, grid_wall(s.holds), o);
+    // The climb is deterministic, so repetitions make the same updates: each update's
+    // time is its fastest repetition (what this shared machine's noise did not add).
+    const int repetitions = s.integrator == Integrator::Cvodes ? 1 : g_repetitions;  // CVODES: seconds per update
+    for (int rep = 1; rep < repetitions; ++rep) {
+        const ClimbResult again = climb::solver::climb(m, grid_wall(s.holds), o);
+        if (again.solve_seconds.size() != r.solve_seconds.size()) continue;
+        for (std::size_t i = 0; i < r.solve_seconds.size(); ++i)
+            r.solve_seconds[i] = std::min(r.solve_seconds[i], again.solve_seconds[i]);
+    }
+    r.solve_time = solve_time_stats(r.solve_seconds, dt);
     return {s.solver, s.integrator == Integrator::Discrete ? "discrete" : "cvodes", to_string(s.warm_start), m.name,
             s.stages, s.holds, r.solve_time.median, r.solve_time.p95, r.solve_time.max, r.mean_iterations, r.updates,
             r.solver_failures, r.metrics.climbed};
@@ -99,6 +112,9 @@ int main(int argc, char** argv) {
     app.add_option("--seconds", seconds, "time limit of the whole-climb measurements (s)")->capture_default_str();
     app.add_option("--dt", dt, "control period (s)")->capture_default_str();
     app.add_flag("--quick", quick, "short runs (a smoke test of the program)");
+    app.add_option("--repetitions", g_repetitions, "runs of each climb; each update's time is its fastest run")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     CLI11_PARSE(app, argc, argv);
     const climb_model* m = climb_model_find(robot.c_str());
     if (!m) {
