@@ -405,6 +405,9 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         // Qh_k = integral of (v_ref - v_k,y): exactly v_ref dt - (rise of tip k) per update.
         for (int k = 0; k < nt; ++k) qh[k] += o.v_ref * o.dt_ctrl - (tips_next[2 * k + 1] - tips[2 * k + 1]);
         qh[nt] += o.v_ref * o.dt_ctrl - (x_next[m.nlinks + 1] - x[m.nlinks + 1]);
+        // Clamps and leak belong to the arbitration; the patent's rule has neither.
+        if (o.release == Release::Arbitrated && o.qh_leak > 0)
+            for (double& q : qh) q -= o.qh_leak * o.dt_ctrl * q;
         if (o.release == Release::Arbitrated && o.qh_max > 0)
             for (double& q : qh) q = std::clamp(q, 0.0, o.qh_max);
         x.swap(x_next);

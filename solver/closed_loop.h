@@ -47,6 +47,7 @@ struct ClimbOptions {
     // Arbitration (section 8).
     double holding_weight = 5.0;  // Sm and Smf factor for limbs that hold
     double qh_max = 1.0;          // clamp of every Qh to [0, qh_max]; <= 0: no clamp
+    double qh_leak = 0.0;         // 1/s: Qh' = v_ref - v_y - qh_leak Qh (spec section 8 measured it to stall); 0: none
     double regrasp_timeout = 2.0; // s in flight before the limb settles for a near hold
     double reach_fraction = 0.9;  // a moving limb is offered only holds this close to its root (x its length)
     MetricsOptions metrics;       // r_grasp, t_grasp_min (goal_height is set from above)
