@@ -14,6 +14,11 @@ option(CLIMB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 add_compile_options(-Wall -Wextra)
 if(CLIMB_NATIVE)
   add_compile_options(-O3 -march=native)
+  # GCC 12's AVX-512 intrinsics self-initialise a variable (__Y = __Y, GCC PR 105593):
+  # hundreds of false -Wmaybe-uninitialized from inside Eigen's kernels.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-maybe-uninitialized>)
+  endif()
 endif()
 if(CLIMB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

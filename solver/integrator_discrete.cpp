@@ -26,13 +26,14 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
     const double tau[3] = {0.0, 0.5 * d.h, d.h};
     const double weight[3] = {d.h / 6, 4 * d.h / 6, d.h / 6};
     out.cost = 0.0;
-    if (derivatives) {
+    const bool kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && nu == nx;
+    // (The kinematic path writes its first Simpson point instead of adding it.)
+    if (derivatives && !kinematic) {
         std::fill(out.grad.begin(), out.grad.end(), 0.0);
         std::fill(out.hess.begin(), out.hess.end(), 0.0);
     }
     // S = d(x(tau), u)/dz = [[A, B], [0, I]]; its constant part is set once per call.
     MatMap S(S_.data(), nz, nz);
-    const bool kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && nu == nx;
     if (derivatives && !kinematic) {
         S.setZero();
         S.bottomRightCorner(nu, nu).setIdentity();
@@ -61,6 +62,11 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
             MatMap out_H(out.hess.data(), nz, nz);
             const auto Hxx = H.topLeftCorner(nx, nx);
             const auto Hxu = H.topRightCorner(nx, nu);
+            if (i == 0) {  // tau = 0: S = I
+                out_H = w * H;
+                for (int j = 0; j < nz; ++j) out.grad[j] = w * g_[j];
+                continue;
+            }
             out_H.topLeftCorner(nx, nx) += w * Hxx;
             out_H.topRightCorner(nx, nu) += w * (t * Hxx + Hxu);
             out_H.bottomLeftCorner(nu, nx) += w * (t * Hxx + Hxu).transpose();

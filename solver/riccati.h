@@ -30,6 +30,39 @@
 
 namespace climb::solver {
 
+// Triangular solves with the Cholesky factor L (the lower triangle of `llt`), in
+// place, with plain loops in the orders that walk L and B down their columns
+// (both column-major): for these fixed sizes several times fewer instructions
+// than Eigen's blocked triangular solve, which packs its operands as if large.
+// forward: B <- L^{-1} B (column-oriented, an axpy per pivot);
+// backward: B <- L^{-T} B (row-oriented, a dot product with L's column per pivot).
+template <int N, typename Rhs>
+inline void cholesky_forward_in_place(const Eigen::Matrix<double, N, N>& llt, Rhs& B) {
+  for (int k = 0; k < N; ++k) {
+    const double inv = 1.0 / llt(k, k);
+    for (int c = 0; c < B.cols(); ++c) {
+      const double bk = B(k, c) * inv;
+      B(k, c) = bk;
+      for (int i = k + 1; i < N; ++i) B(i, c) -= llt(i, k) * bk;
+    }
+  }
+}
+template <int N, typename Rhs>
+inline void cholesky_backward_in_place(const Eigen::Matrix<double, N, N>& llt, Rhs& B) {
+  for (int c = 0; c < B.cols(); ++c)
+    for (int k = N - 1; k >= 0; --k) {
+      double s = B(k, c);
+      for (int i = k + 1; i < N; ++i) s -= llt(i, k) * B(i, c);
+      B(k, c) = s / llt(k, k);
+    }
+}
+// L L' X = B.
+template <int N, typename Rhs>
+inline void cholesky_solve_in_place(const Eigen::Matrix<double, N, N>& llt, Rhs& B) {
+  cholesky_forward_in_place<N>(llt, B);
+  cholesky_backward_in_place<N>(llt, B);
+}
+
 template <int NX, int NU>
 class Riccati {
   static_assert(NX > 0 && NU > 0, "Riccati needs fixed, positive sizes");
@@ -131,23 +164,25 @@ bool Riccati<NX, NU>::solve(const VecX& dx0) {
   for (int k = N_ - 1; k >= 0; --k) {
     const MatXX& Pn = P[k + 1];
     const MatXU PB = Pn.lazyProduct(B[k]);
-    const VecX Pbp = Pn * b[k] + p[k + 1];
+    const VecX Pbp = Pn.lazyProduct(b[k]) + p[k + 1];
     MatUU H = R[k] + B[k].transpose().lazyProduct(PB);
     H.diagonal().array() += regularisation;
     const MatUX G = S[k] + PB.transpose().lazyProduct(A[k]);
-    const VecU h = r[k] + B[k].transpose() * Pbp;
+    const VecU h = r[k] + B[k].transpose().lazyProduct(Pbp);
 
     Eigen::LLT<MatUU>& llt = llt_[k];
     llt.compute(H);
     if (llt.info() != Eigen::Success) return false;
     G_[k] = G;
-    K[k] = -llt.solve(G);
-    kff[k] = -llt.solve(h);
+    K[k] = -G;
+    cholesky_solve_in_place<NU>(llt.matrixLLT(), K[k]);
+    kff[k] = -h;
+    cholesky_solve_in_place<NU>(llt.matrixLLT(), kff[k]);
 
     const MatXX PA = Pn.lazyProduct(A[k]);
     const MatXX Pk = Q[k] + A[k].transpose().lazyProduct(PA) + G.transpose().lazyProduct(K[k]);
     P[k] = 0.5 * (Pk + Pk.transpose());
-    p[k] = q[k] + A[k].transpose() * Pbp + G.transpose() * kff[k];
+    p[k] = q[k] + A[k].transpose().lazyProduct(Pbp) + G.transpose().lazyProduct(kff[k]);
   }
   forward(dx0);
   return true;
@@ -157,16 +192,18 @@ template <int NX, int NU>
 void Riccati<NX, NU>::resolve(const VecX& dx0) {
   p[N_] = q[N_];
   for (int k = N_ - 1; k >= 0; --k) {
-    const VecX Pbp = P[k + 1] * b[k] + p[k + 1];
+    const VecX Pbp = P[k + 1].lazyProduct(b[k]) + p[k + 1];
     if constexpr (NX == NU) {
       if (kinematic) {
-        kff[k] = -llt_[k].solve(r[k] + h * Pbp);
-        p[k] = q[k] + Pbp + G_[k].transpose() * kff[k];
+        kff[k] = -(r[k] + h * Pbp);
+        cholesky_solve_in_place<NU>(llt_[k].matrixLLT(), kff[k]);
+        p[k] = q[k] + Pbp + G_[k].transpose().lazyProduct(kff[k]);
         continue;
       }
     }
-    kff[k] = -llt_[k].solve(r[k] + B[k].transpose() * Pbp);
-    p[k] = q[k] + A[k].transpose() * Pbp + G_[k].transpose() * kff[k];
+    kff[k] = -(r[k] + B[k].transpose().lazyProduct(Pbp));
+    cholesky_solve_in_place<NU>(llt_[k].matrixLLT(), kff[k]);
+    p[k] = q[k] + A[k].transpose().lazyProduct(Pbp) + G_[k].transpose().lazyProduct(kff[k]);
   }
   forward(dx0);
 }
@@ -175,18 +212,18 @@ template <int NX, int NU>
 void Riccati<NX, NU>::forward(const VecX& dx0) {
   dx[0] = dx0;
   for (int k = 0; k < N_; ++k) {
-    du[k] = K[k] * dx[k] + kff[k];
+    du[k] = K[k].lazyProduct(dx[k]) + kff[k];
     if constexpr (NX == NU) {
       if (kinematic) {
         dx[k + 1] = dx[k] + h * du[k] + b[k];
-        lambda[k] = P[k] * dx[k] + p[k];
+        lambda[k] = P[k].lazyProduct(dx[k]) + p[k];
         continue;
       }
     }
-    dx[k + 1] = A[k] * dx[k] + B[k] * du[k] + b[k];
-    lambda[k] = P[k] * dx[k] + p[k];
+    dx[k + 1] = A[k].lazyProduct(dx[k]) + B[k].lazyProduct(du[k]) + b[k];
+    lambda[k] = P[k].lazyProduct(dx[k]) + p[k];
   }
-  lambda[N_] = P[N_] * dx[N_] + p[N_];
+  lambda[N_] = P[N_].lazyProduct(dx[N_]) + p[N_];
 }
 
 // Sizes instantiated once in riccati.cpp (others are instantiated where used).
@@ -197,7 +234,7 @@ bool Riccati<NX, NU>::solve_kinematic(const VecX& dx0) {
   } else {
   for (int k = N_ - 1; k >= 0; --k) {
     const MatXX& Pn = P[k + 1];
-    const VecX Pbp = Pn * b[k] + p[k + 1];
+    const VecX Pbp = Pn.lazyProduct(b[k]) + p[k + 1];
     MatUU H = R[k] + (h * h) * Pn;
     H.diagonal().array() += regularisation;
     const MatUX G = S[k] + h * Pn;
@@ -206,11 +243,15 @@ bool Riccati<NX, NU>::solve_kinematic(const VecX& dx0) {
     llt.compute(H);
     if (llt.info() != Eigen::Success) return false;
     G_[k] = G;
-    K[k] = -llt.solve(G);
-    kff[k] = -llt.solve(hv);
-    const MatXX Pk = Q[k] + Pn + G.transpose().lazyProduct(K[k]);
-    P[k] = 0.5 * (Pk + Pk.transpose());
-    p[k] = q[k] + Pbp + G.transpose() * kff[k];
+    // With Y = L^{-1} G: G' H^{-1} G = Y'Y (symmetric by construction) and K = -L^{-T} Y.
+    MatUX Y = G;
+    cholesky_forward_in_place<NU>(llt.matrixLLT(), Y);
+    P[k] = Q[k] + Pn - Y.transpose().lazyProduct(Y);
+    K[k] = -Y;
+    cholesky_backward_in_place<NU>(llt.matrixLLT(), K[k]);
+    kff[k] = -hv;
+    cholesky_solve_in_place<NU>(llt.matrixLLT(), kff[k]);
+    p[k] = q[k] + Pbp + G.transpose().lazyProduct(kff[k]);
   }
   forward(dx0);
   return true;
