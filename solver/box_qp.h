@@ -68,7 +68,10 @@ public:
         }
         // A convex QP whose unconstrained optimum lies inside every box is solved by
         // that optimum, multipliers zero: one Riccati pass (most hold-phase updates).
-        if (qp.solve(dx0) && inside_boxes()) {
+        // When the last solve ended with active bounds, that pass is skipped: they are
+        // likely active again, and the active set starts from them directly.
+        const bool warm = options.active_set_passes > 0 && any_active();
+        if (!warm && qp.solve(dx0) && inside_boxes()) {
             iterations = 1;
             for (auto* z : {&zu_lower, &zu_upper}) for (auto& v : *z) v.setZero();
             for (auto* z : {&zx_lower, &zx_upper}) for (auto& v : *z) v.setZero();
@@ -80,10 +83,13 @@ public:
         // warm-started from the last solve usually finishes in one or two passes,
         // where the interior point needs five to ten. Fall back to it otherwise.
         if (options.active_set_passes > 0) {
-            if (active_set(dx0)) return true;
-            iterations = 0;
+            if (active_set(dx0, !warm)) {
+                if (!warm) ++iterations;  // the unconstrained pass
+                return true;
+            }
         }
-        const int active_set_iterations = iterations;
+        // Riccati passes so far (counted with the interior point's below).
+        const int active_set_iterations = (warm ? 0 : 1) + std::max(options.active_set_passes, 0);
         // Start strictly inside every box, multipliers at one.
         for (int k = 0; k < N; ++k) init(du_[k], du_lower[k], du_upper[k], zu_lower[k], zu_upper[k]);
         for (int k = 1; k <= N; ++k) init(dx_[k], dx_lower[k], dx_upper[k], zx_lower[k], zx_upper[k]);
@@ -173,11 +179,21 @@ private:
     // an augmented-Lagrangian penalty (1/2 M (d - b)^2 -+ z (d - b), with z the
     // multiplier estimate, so the pin is exact after one vector-only resolve); then
     // violated free components join, active ones with a negative multiplier leave.
-    bool active_set(const VecX& dx0) {
+    bool any_active() const {
+        for (const auto& a : au_)
+            if ((a.array() != 0).any()) return true;
+        for (const auto& a : ax_)
+            if ((a.array() != 0).any()) return true;
+        return false;
+    }
+
+    bool active_set(const VecX& dx0, bool after_unconstrained_pass) {
         const int N = qp.horizon();
-        // Start from the last active set plus what the unconstrained step violates.
-        for (int k = 0; k < N; ++k) join_violated(qp.du[k], du_lower[k], du_upper[k], au_[k]);
-        for (int k = 1; k <= N; ++k) join_violated(qp.dx[k], dx_lower[k], dx_upper[k], ax_[k]);
+        // Start from the last active set, plus what the unconstrained step violates.
+        if (after_unconstrained_pass) {
+            for (int k = 0; k < N; ++k) join_violated(qp.du[k], du_lower[k], du_upper[k], au_[k]);
+            for (int k = 1; k <= N; ++k) join_violated(qp.dx[k], dx_lower[k], dx_upper[k], ax_[k]);
+        }
         for (int k = 1; k <= N; ++k) mult_x_[k].setZero();
         for (int k = 0; k < N; ++k) mult_u_[k].setZero();
         for (iterations = 1; iterations <= options.active_set_passes; ++iterations) {
