@@ -132,10 +132,12 @@ int main(int argc, char** argv) {
     header();
     // Every solver and integrator on the reference scenario, over a whole climb. The
     // CVODES integrator is slow (Debian's SUNDIALS, tolerances 1e-10): a short stretch.
-    run(*m, {"rti", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
-    run(*m, {"sqp", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
-    run(*m, {"rti", Integrator::Cvodes, WarmStart::Keep, 20, 70, quick ? 0.02 : 0.3});
-    run(*m, {"sqp", Integrator::Cvodes, WarmStart::Keep, 20, 70, quick ? 0.02 : 0.1});
+    // Every registered optimiser, with its own default warm start.
+    for (const std::string& name : optimizer_names())
+        run(*m, {name, Integrator::Discrete, default_options(name).warm_start, 20, 70, whole});
+    for (const std::string& name : optimizer_names())
+        run(*m, {name, Integrator::Cvodes, default_options(name).warm_start, 20, 70,
+                 quick ? 0.02 : (name == "rti" ? 0.3 : 0.1)});
 
     std::printf("\nrti: warm starts (spec section 7), and Qh predicted as states (%s)\n",
                 predicted ? predicted->name : "no such robot");
