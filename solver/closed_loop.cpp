@@ -14,6 +14,22 @@ namespace climb::solver {
 
 namespace {
 
+// The hold nearest to tip k (tips: x0 y0 x1 y1 ...) among those limb k may use;
+// the first listed on ties; -1 if there is none.
+int nearest_hold(const std::vector<WallHold>& wall, int k, const double* tips) {
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < wall.size(); ++j) {
+        if (!((wall[j].mask >> k) & 1u)) continue;
+        const double d = std::hypot(tips[2 * k] - wall[j].x, tips[2 * k + 1] - wall[j].y);
+        if (d < best_d) {
+            best_d = d;
+            best = static_cast<int>(j);
+        }
+    }
+    return best;
+}
+
 // The release arbitration of spec section 8, as state carried between updates:
 //  * one limb at a time may let go: the holding limb with the largest Qh (ties
 //    to the lowest tip); it stays designated until it grasps a new hold;
@@ -49,7 +65,7 @@ public:
 
     // Each limb starts attached to the hold nearest its tip.
     void start(const double* tips) {
-        for (int k = 0; k < m_.ntips; ++k) own_[k] = nearest(k, tips, std::numeric_limits<double>::infinity(), -1);
+        for (int k = 0; k < m_.ntips; ++k) own_[k] = nearest_hold(wall_, k, tips);
     }
 
     // Decide fields and weights for this update; writes the hold masks and the
@@ -120,20 +136,6 @@ private:
 
     double distance(int k, const double* tips, int j) const {
         return std::hypot(tips[2 * k] - wall_[j].x, tips[2 * k + 1] - wall_[j].y);
-    }
-
-    int nearest(int k, const double* tips, double within, int exclude) const {
-        int best = -1;
-        double best_d = within;
-        for (std::size_t j = 0; j < wall_.size(); ++j) {
-            if (static_cast<int>(j) == exclude || !((wall_[j].mask >> k) & 1u)) continue;
-            const double d = distance(k, tips, static_cast<int>(j));
-            if (d <= best_d) {
-                best_d = d;
-                best = static_cast<int>(j);
-            }
-        }
-        return best;
     }
 
     bool free_hold(int j, int self) const {
@@ -294,15 +296,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         std::vector<double> nominal_tips(2 * nt);
         m.tips(m.x_nominal, nominal_tips.data());
         for (int k = 0; k < nt; ++k) {
-            int best = -1;
-            double best_d = std::numeric_limits<double>::infinity();
-            for (std::size_t j = 0; j < wall.size(); ++j) {
-                const double d = std::hypot(nominal_tips[2 * k] - wall[j].x, nominal_tips[2 * k + 1] - wall[j].y);
-                if (((wall[j].mask >> k) & 1u) && d < best_d) {
-                    best_d = d;
-                    best = static_cast<int>(j);
-                }
-            }
+            const int best = nearest_hold(wall, k, nominal_tips.data());
             if (best < 0) throw std::invalid_argument("climb: no hold on the wall that limb " + std::to_string(k) + " may use");
             start.push_back(best);
         }
