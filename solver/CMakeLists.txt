@@ -6,8 +6,11 @@ add_library(climb_solver STATIC
   integrator_cvodes.cpp
   plant.cpp
   registry.cpp
+  cgmres_optimizer.cpp
+  ipopt_optimizer.cpp
   closed_loop.cpp
-  metrics.cpp)
+  metrics.cpp
+  nlopt_optimizer.cpp)
 target_include_directories(climb_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(climb_solver PUBLIC Eigen3::Eigen)
 
@@ -17,5 +20,19 @@ find_package(SUNDIALS REQUIRED COMPONENTS cvodes nvecserial sunmatrixdense sunli
 target_link_libraries(climb_solver PUBLIC climb_models
                       PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 
+# Ipopt (Debian's coinor-libipopt-dev, with MUMPS) for the `ipopt` optimiser.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+target_link_libraries(climb_solver PRIVATE PkgConfig::IPOPT)
+
 # climb_model_sizes.h is written by the generator: build it first.
 add_dependencies(climb_solver climb_models)
+
+# NLopt (Debian's libnlopt-cxx-dev ships NLoptConfig.cmake; nlopt.hpp is header-only over
+# the C library) for the `nlopt` optimiser.
+find_package(NLopt CONFIG REQUIRED)
+if(TARGET NLopt::nlopt)
+  target_link_libraries(climb_solver PRIVATE NLopt::nlopt)
+else()
+  target_link_libraries(climb_solver PRIVATE NLopt::nlopt_cxx)
+endif()

@@ -33,6 +33,30 @@ struct OptimizerOptions {
     double qp_tolerance = 1e-9;      // interior point: complementarity and step (inf-norm)
     int qp_active_set_passes = 10;   // warm-started active-set passes before the interior point
     double exact_hessian_kkt = 0.0;  // > 0: below this KKT residual, iterate with the exact Hessian
+    // nlopt (solver/nlopt_optimizer.h; max_iterations caps its objective evaluations):
+    std::string nlopt_algorithm = "slsqp";  // "slsqp", "lbfgs" or "mma"
+    double nlopt_max_seconds = 0.0;         // > 0: time budget per update (NLopt's maxtime)
+    double nlopt_ftol_rel = 1e-10;          // NLopt's relative tolerance on J between iterations
+    double nlopt_xtol_rel = 0.0;            // NLopt's relative tolerance on the inputs
+    double nlopt_limit_margin = 0.3;        // joint limits this close to the warm start are constraints
+    double nlopt_penalty = 1e4;             // lbfgs: weight of the quadratic joint-limit penalty
+    // cgmres (solver/cgmres_optimizer.h, Ohtsuka's continuation/GMRES; kkt_tolerance: Converged below it):
+    double update_period = 0.0;          // s between updates (dt_ctrl); 0: shift_fraction x stage length
+    double cgmres_zeta = 0.0;            // 1/s, the continuation dF/dt = -zeta F; 0: 0.5 / update_period
+    int cgmres_kmax = 5;                 // GMRES iterations per update
+    double cgmres_fd_step = 1e-6;        // h of the forward-difference products F_U v, F_x xdot, F_t
+    double cgmres_dummy_weight = 0.01;   // r_v: the dummy inputs' linear cost -r_v v per unit time (input bounds)
+    double cgmres_horizon_growth = 0.0;  // 1/s: T(t) = T (1 - exp(-alpha t)) from the first update; 0: T throughout
+    bool cgmres_euler = false;           // Ohtsuka's Euler scheme (H_x, H_u) instead of the OCP integrator's adjoint
+    double cgmres_limit_weight = 1e5;    // rho of the joint-limit penalty rho/2 |violation|^2 per unit time; 0: ignored
+    bool cgmres_preconditioner = true;   // GMRES right-preconditioned by the tip-space Riccati; false: plain GMRES
+    int cgmres_preconditioner_period = 4;  // updates between its refreshes (each re-solve step refreshes it)
+    double cgmres_init_kkt = 1e-6;       // initial solution: Newton-GMRES to ||F||_inf below this
+    int cgmres_init_iterations = 100;    // ... at most this many Newton steps
+    int cgmres_init_kmax = 30;           // ... of at most this many GMRES iterations each
+    double cgmres_resolve_kkt = 1.0;     // > 0: an update that starts with ||F||_inf above this re-solves first
+    int cgmres_resolve_steps = 3;        // ... with at most this many descent steps on J_b
+    int cgmres_resolve_kmax = 0;         // ... of this many GMRES iterations (Newton); 0: the preconditioner's step
 };
 
 class Optimizer {

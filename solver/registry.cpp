@@ -2,6 +2,9 @@
 #include <stdexcept>
 
 #include "climb_model_sizes.h"
+#include "solver/cgmres_optimizer.h"
+#include "solver/nlopt_optimizer.h"
+#include "solver/ipopt_optimizer.h"
 #include "solver/optimizer.h"
 #include "solver/sqp.h"
 
@@ -30,7 +33,7 @@ const char* to_string(WarmStart w) {
     return "?";
 }
 
-std::vector<std::string> optimizer_names() { return {"rti", "sqp"}; }
+std::vector<std::string> optimizer_names() { return {"rti", "sqp", "nlopt", "ipopt", "cgmres"}; }
 
 OptimizerOptions default_options(const std::string& name) {
     OptimizerOptions o;
@@ -48,6 +51,24 @@ OptimizerOptions default_options(const std::string& name) {
         o.max_iterations = 300;
         o.kkt_tolerance = 1e-6;
         o.exact_hessian_kkt = 1e-1;
+    } else if (name == "nlopt") {
+        // Single shooting through NLopt's SLSQP (solver/nlopt_optimizer.h), to NLopt's
+        // relative tolerance on J; max_iterations caps NLopt's evaluations per update.
+        // SLSQP restarts its quasi-Newton Hessian at every update and needs ~55-70
+        // iterations each time: capped at 10 it falls off the grid wall.
+        o.max_iterations = 200;
+        o.kkt_tolerance = 1e-6;  // a roundoff-limited stop below it counts as converged
+        o.nlopt_algorithm = "slsqp";
+        o.nlopt_ftol_rel = 1e-10;
+    } else if (name == "ipopt") {
+        // Converged every update (solver/ipopt_optimizer.h), warm-started from the plan moved
+        // by the update period (Shift at dt_ctrl = h; a whole stage at 0.01 costs 1.5x the iterations).
+        o.max_iterations = 200;   // Ipopt iterations per update
+        o.kkt_tolerance = 1e-6;   // tol, dual_inf_tol, constr_viol_tol (sqp's)
+        o.warm_start = WarmStart::Fractional;
+    } else if (name == "cgmres") {
+        // Continuation/GMRES (solver/cgmres_optimizer.h); its own defaults are the cgmres_ fields.
+        o.kkt_tolerance = 1e-3;  // ||F||_inf, per unit time
     } else {
         throw std::invalid_argument("unknown optimiser '" + name + "'");
     }
@@ -59,6 +80,9 @@ std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const climb_m
     const OptimizerOptions o = options ? *options : default_options(name);
     if (name == "rti") return make_sqp(model, stages, o, "rti");
     if (name == "sqp") return make_sqp(model, stages, o, "sqp");
+    if (name == "nlopt") return make_nlopt_optimizer(model, stages, o);
+    if (name == "ipopt") return std::make_unique<IpoptOptimizer>(model, stages, o);
+    if (name == "cgmres") return make_cgmres(model, stages, o);
     throw std::invalid_argument("unknown optimiser '" + name + "'");
 }
 

@@ -1,0 +1,482 @@
+// cgmres (Ohtsuka's continuation/GMRES): on a linear-quadratic problem whose optimum
+// is computed independently (a dense solve), tracked in closed loop after its
+// transient, from a horizon that grows from zero, with active input bounds against
+// the KKT conditions of the dummy-input problem and the box-constrained optimum, and
+// through both prediction integrators; on the reference climbing OCP against sqp's
+// optimum; and a closed-loop climb of the grid wall.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "climbmpc/model.h"
+#include "solver/cgmres_optimizer.h"
+#include "solver/closed_loop.h"
+#include "solver/optimizer.h"
+
+using namespace climb::solver;
+
+namespace {
+
+// test_sqp.cpp's two-state kinematic model, x' = u, with the cost
+//   l = 1/2 (x - r)' W (x - r) + sum_i Su_i u_i^2,  Phi = 1/2 wN |x - r|^2,
+// r = (p[0], p[1]), W = diag(p[2], p[3]), Su = (p[4], p[5]), wN = p[6]; here with
+// f, its Jacobians, the cost gradient and the Hamiltonian's gradient, which cgmres
+// (and CVODES) need.
+constexpr int kNx = 2;
+void lq_dyn(const double*, const double* u, double* xdot) {
+    for (int i = 0; i < kNx; ++i) xdot[i] = u[i];
+}
+void lq_dyn_jac(const double* x, const double* u, double* xdot, double* fx, double* fu) {
+    lq_dyn(x, u, xdot);
+    for (int i = 0; i < kNx * kNx; ++i) fx[i] = fu[i] = 0.0;
+    for (int i = 0; i < kNx; ++i) fu[i * (kNx + 1)] = 1.0;
+}
+void lq_step(const double* x, const double* u, double h, double* xn) {
+    for (int i = 0; i < kNx; ++i) xn[i] = x[i] + h * u[i];
+}
+void lq_step_sens(const double* x, const double* u, double h, double* xn, double* A, double* B) {
+    lq_step(x, u, h, xn);
+    for (int i = 0; i < kNx * kNx; ++i) A[i] = B[i] = 0.0;
+    for (int i = 0; i < kNx; ++i) {
+        A[i * (kNx + 1)] = 1.0;
+        B[i * (kNx + 1)] = h;
+    }
+}
+void lq_cost(const double* x, const double* u, const double* p, const double*, int, double* l) {
+    *l = 0;
+    for (int i = 0; i < kNx; ++i) *l += 0.5 * p[2 + i] * (x[i] - p[i]) * (x[i] - p[i]) + p[4 + i] * u[i] * u[i];
+}
+void lq_cost_grad(const double* x, const double* u, const double* p, const double* h, int n, double* l, double* g) {
+    lq_cost(x, u, p, h, n, l);
+    for (int i = 0; i < kNx; ++i) {
+        g[i] = p[2 + i] * (x[i] - p[i]);
+        g[kNx + i] = 2 * p[4 + i] * u[i];
+    }
+}
+void lq_cost_hess(const double* x, const double* u, const double* p, const double* h, int n, double* l, double* g,
+                  double* H) {
+    lq_cost_grad(x, u, p, h, n, l, g);
+    const int nz = 2 * kNx;
+    for (int i = 0; i < nz * nz; ++i) H[i] = 0.0;
+    for (int i = 0; i < kNx; ++i) {
+        H[i * (nz + 1)] = p[2 + i];
+        H[(kNx + i) * (nz + 1)] = 2 * p[4 + i];
+    }
+}
+void lq_terminal(const double* x, const double* p, const double*, int, double* phi) {
+    *phi = 0;
+    for (int i = 0; i < kNx; ++i) *phi += 0.5 * p[6] * (x[i] - p[i]) * (x[i] - p[i]);
+}
+void lq_terminal_hess(const double* x, const double* p, const double* h, int n, double* phi, double* g, double* H) {
+    lq_terminal(x, p, h, n, phi);
+    for (int i = 0; i < kNx * kNx; ++i) H[i] = 0.0;
+    for (int i = 0; i < kNx; ++i) {
+        g[i] = p[6] * (x[i] - p[i]);
+        H[i * (kNx + 1)] = p[6];
+    }
+}
+// H = l + lambda' u.
+void lq_hamiltonian_grad(const double* x, const double* u, const double* lambda, const double* p, const double*, int,
+                         double* Hx, double* Hu) {
+    for (int i = 0; i < kNx; ++i) {
+        Hx[i] = p[2 + i] * (x[i] - p[i]);
+        Hu[i] = 2 * p[4 + i] * u[i] + lambda[i];
+    }
+}
+
+climb_model lq_model() {
+    climb_model m{};
+    m.name = "lq";
+    m.nx = m.nu = m.nq = kNx;
+    m.np = 7;
+    m.dyn = lq_dyn;
+    m.dyn_jac = lq_dyn_jac;
+    m.step = lq_step;
+    m.step_sens = lq_step_sens;
+    m.stage_cost = lq_cost;
+    m.stage_cost_grad = lq_cost_grad;
+    m.stage_cost_hess = m.stage_cost_hess_tipspace = lq_cost_hess;
+    m.terminal_cost = lq_terminal;
+    m.terminal_cost_hess = m.terminal_cost_hess_tipspace = lq_terminal_hess;
+    m.hamiltonian_grad = lq_hamiltonian_grad;
+    return m;
+}
+
+// The objective written independently, as a function of the stacked inputs: exact
+// stage integrals of the quadratic along x + t u (what Simpson's rule and CVODES give),
+// or the rectangle rule h sum l(x_k, u_k) (Ohtsuka's Euler scheme).
+double lq_objective(const std::vector<double>& p, const Eigen::Vector2d& x0, const Eigen::VectorXd& U, int N, double h,
+                    bool rectangle) {
+    Eigen::Vector2d x = x0;
+    const Eigen::Vector2d r(p[0], p[1]);
+    double J = 0;
+    for (int k = 0; k < N; ++k) {
+        const Eigen::Vector2d u = U.segment<2>(2 * k), e = x - r;
+        for (int i = 0; i < 2; ++i) {
+            if (rectangle)
+                J += h * (0.5 * p[2 + i] * e[i] * e[i] + p[4 + i] * u[i] * u[i]);
+            else
+                J += 0.5 * p[2 + i] * (h * e[i] * e[i] + h * h * e[i] * u[i] + h * h * h / 3 * u[i] * u[i]) +
+                     h * p[4 + i] * u[i] * u[i];
+        }
+        x += h * u;
+    }
+    return J + 0.5 * p[6] * (x - r).squaredNorm();
+}
+
+// Gradient at 0 and Hessian of a quadratic by central differences (exact up to rounding).
+void quadratic_model(const std::function<double(const Eigen::VectorXd&)>& f, int n, Eigen::VectorXd& g,
+                     Eigen::MatrixXd& H) {
+    const double e = 1e-2;
+    const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+    g.resize(n);
+    H.resize(n, n);
+    for (int i = 0; i < n; ++i) {
+        const Eigen::VectorXd ei = Eigen::VectorXd::Unit(n, i) * e;
+        g[i] = (f(z + ei) - f(z - ei)) / (2 * e);
+        for (int j = 0; j < n; ++j) {
+            const Eigen::VectorXd ej = Eigen::VectorXd::Unit(n, j) * e;
+            H(i, j) = (f(z + ei + ej) - f(z + ei - ej) - f(z - ei + ej) + f(z - ei - ej)) / (4 * e * e);
+        }
+    }
+}
+
+// The unconstrained optimum of the independent objective from x0.
+Eigen::VectorXd lq_optimum(const std::vector<double>& p, const Eigen::Vector2d& x0, int N, double h, bool rectangle) {
+    Eigen::VectorXd g;
+    Eigen::MatrixXd H;
+    quadratic_model([&](const Eigen::VectorXd& U) { return lq_objective(p, x0, U, N, h, rectangle); }, 2 * N, g, H);
+    return H.ldlt().solve(-g);
+}
+
+Ocp lq_ocp(const climb_model& m, int N, double bound) {
+    Ocp ocp;
+    ocp.model = &m;
+    ocp.stages = N;
+    ocp.horizon = 1.0;
+    ocp.p = {1.0, -0.5, 4.0, 2.0, 0.05, 0.1, 3.0};
+    ocp.u_lower.assign(2, -bound);
+    ocp.u_upper.assign(2, bound);
+    ocp.x_lower.assign(2, -INFINITY);
+    ocp.x_upper.assign(2, INFINITY);
+    return ocp;
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double max_abs_diff(const std::vector<double>& a, const Eigen::VectorXd& b) {
+    double e = 0;
+    for (int i = 0; i < b.size(); ++i) e = std::max(e, std::fabs(a[i] - b[i]));
+    return e;
+}
+
+}  // namespace
+
+// Both schemes: the adjoint of the discrete integrator (Simpson's rule, exact for this
+// quadratic) and Ohtsuka's Euler scheme (the rectangle rule).
+class CgmresLinearQuadratic : public testing::TestWithParam<bool> {};
+
+// Unbounded inputs: the dummies' cost would bias the inputs by r_v (u - c) / v.
+TEST_P(CgmresLinearQuadratic, InitialSolutionIsTheKnownOptimum) {
+    const bool euler = GetParam();
+    const climb_model m = lq_model();
+    const int N = 10;
+    const Ocp ocp = lq_ocp(m, N, kInf);
+    OptimizerOptions o = default_options("cgmres");
+    o.update_period = 0.01;
+    o.cgmres_euler = euler;
+    Cgmres<2, 2> solver(m, N, o);
+    const Eigen::Vector2d x0(0.2, 0.3);
+    const SolveStats st = solver.initialise(ocp, x0.data());
+    EXPECT_EQ(st.status, SolveStatus::Converged) << to_string(st.status);
+    EXPECT_LE(st.kkt, o.cgmres_init_kkt);
+    const Eigen::VectorXd U_opt = lq_optimum(ocp.p, x0, N, ocp.stage_length(), euler);
+    EXPECT_LE(max_abs_diff(solver.inputs(), U_opt), 1e-6);
+    EXPECT_NEAR(st.cost, lq_objective(ocp.p, x0, U_opt, N, ocp.stage_length(), euler), 1e-9);
+}
+
+// In closed loop (the plant x' = u exactly) the plan tracks the optimum from the state
+// it is applied at, and after the transient cgmres converges to its own tolerance.
+TEST_P(CgmresLinearQuadratic, TracksTheKnownOptimumInClosedLoop) {
+    const bool euler = GetParam();
+    const climb_model m = lq_model();
+    const int N = 10;
+    const Ocp ocp = lq_ocp(m, N, kInf);
+    OptimizerOptions o = default_options("cgmres");
+    const double dt = 0.01;
+    o.update_period = dt;
+    o.cgmres_euler = euler;
+    Cgmres<2, 2> solver(m, N, o);
+    Eigen::Vector2d x(0.2, 0.3);
+    SolveStats st;
+    double worst = 0.0;
+    for (int update = 0; update < 300; ++update) {
+        st = solver.solve(ocp, x.data());
+        ASSERT_NE(st.status, SolveStatus::NonFinite);
+        const Eigen::Vector2d next = x + dt * Eigen::Vector2d(solver.inputs()[0], solver.inputs()[1]);
+        // The plan is made for the coming interval: compare it with the optimum there.
+        const Eigen::VectorXd U_opt = lq_optimum(ocp.p, next, N, ocp.stage_length(), euler);
+        if (update * dt >= 0.2) worst = std::max(worst, max_abs_diff(solver.inputs(), U_opt) / std::max(1.0, U_opt.lpNorm<Eigen::Infinity>()));
+        x = next;
+    }
+    EXPECT_LE(worst, 1e-3) << "tracking error after the transient (relative to the inputs' size)";  // measured 2.2e-4
+    EXPECT_EQ(st.status, SolveStatus::Converged) << "kkt " << st.kkt;
+    EXPECT_LE(st.kkt, o.kkt_tolerance);
+    EXPECT_LE(max_abs_diff(solver.inputs(), lq_optimum(ocp.p, x + dt * Eigen::Vector2d(solver.inputs()[0], solver.inputs()[1]), N,
+                                                       ocp.stage_length(), euler)),
+              1e-4);
+}
+
+// Ohtsuka's start without a guess: the horizon grows from zero (where the solution is
+// trivial), and the plan follows the optimum of the current horizon.
+TEST_P(CgmresLinearQuadratic, GrowingHorizonFollowsTheOptimumOfTheCurrentHorizon) {
+    const bool euler = GetParam();
+    const climb_model m = lq_model();
+    const int N = 10;
+    const Ocp ocp = lq_ocp(m, N, kInf);
+    OptimizerOptions o = default_options("cgmres");
+    const double dt = 0.01, alpha = 2.0;
+    o.update_period = dt;
+    o.cgmres_euler = euler;
+    o.cgmres_horizon_growth = alpha;
+    Cgmres<2, 2> solver(m, N, o);
+    Eigen::Vector2d x(0.2, 0.3);
+    double worst = 0.0;
+    for (int update = 0; update < 150; ++update) {
+        const SolveStats st = solver.solve(ocp, x.data());
+        ASSERT_NE(st.status, SolveStatus::NonFinite);
+        const double T = solver.current_horizon(ocp);
+        EXPECT_NEAR(T, ocp.horizon * (1 - std::exp(-alpha * (update + 1) * dt)), 1e-12);
+        const Eigen::Vector2d next = x + dt * Eigen::Vector2d(solver.inputs()[0], solver.inputs()[1]);
+        const Eigen::VectorXd U_opt = lq_optimum(ocp.p, next, N, T / N, euler);
+        if (update * dt >= 0.5) worst = std::max(worst, max_abs_diff(solver.inputs(), U_opt) / std::max(1.0, U_opt.lpNorm<Eigen::Infinity>()));
+        x = next;
+    }
+    EXPECT_LE(worst, 1e-3);  // measured 2.1e-4
+}
+
+INSTANTIATE_TEST_SUITE_P(Schemes, CgmresLinearQuadratic, testing::Values(false, true),
+                         [](const testing::TestParamInfo<bool>& info) { return info.param ? "Euler" : "Integrator"; });
+
+// Active input bounds: F = 0 is the KKT system of the dummy-input problem (checked with
+// the independent objective's gradient), the bounds hold, the dummies and multipliers
+// are positive, the multipliers of the bounds that bind push outwards, and the solution
+// is within O(r_v) of the box-constrained optimum (found independently).
+TEST(CgmresBounds, ActiveInputBoundsSatisfyKkt) {
+    const climb_model m = lq_model();
+    const int N = 10;
+    const double bound = 0.4;  // the unconstrained optimum wants |u| > 1 at first
+    const Ocp ocp = lq_ocp(m, N, bound);
+    OptimizerOptions o = default_options("cgmres");
+    o.update_period = 0.01;
+    Cgmres<2, 2> solver(m, N, o);
+    const Eigen::Vector2d x0(-0.5, 0.8);
+    const SolveStats st = solver.initialise(ocp, x0.data());
+    ASSERT_EQ(st.status, SolveStatus::Converged) << to_string(st.status) << " kkt " << st.kkt;
+
+    const double h = ocp.stage_length(), rv = o.cgmres_dummy_weight;
+    Eigen::VectorXd g;
+    Eigen::MatrixXd H;
+    quadratic_model([&](const Eigen::VectorXd& V) { return lq_objective(ocp.p, x0, V, N, h, false); }, 2 * N, g, H);
+    const Eigen::VectorXd U = Eigen::Map<const Eigen::VectorXd>(solver.inputs().data(), 2 * N);
+    const Eigen::VectorXd grad = g + H * U;  // of the independent objective, exact for a quadratic
+    int active = 0;
+    for (int k = 0; k < N; ++k)
+        for (int i = 0; i < 2; ++i) {
+            const int j = 2 * k + i;
+            const double v = solver.dummy(k, i), mu = solver.multiplier(k, i);
+            EXPECT_LT(std::fabs(U[j]), bound) << j;
+            EXPECT_GT(v, 0.0) << j;
+            EXPECT_GT(mu, 0.0) << j;
+            EXPECT_NEAR(U[j] * U[j] + v * v, bound * bound, 1e-12) << "C = 0 at " << j;
+            EXPECT_NEAR(2.0 * mu * v, rv, 1e-12) << j;
+            // Stationarity per unit time: H_u + 2 mu (u - c) = 0.
+            EXPECT_NEAR(grad[j] / h + 2.0 * mu * U[j], 0.0, 1e-5) << j;
+            if (std::fabs(U[j]) > bound - 1e-2) {
+                ++active;
+                EXPECT_LT(grad[j] * U[j], 0.0) << "a binding bound pushes outwards at " << j;
+            }
+        }
+    EXPECT_GE(active, 2) << "the test must have active bounds";
+
+    // The box-constrained optimum of the independent objective, by projected
+    // coordinate descent (H is positive definite), and the distance to it.
+    Eigen::VectorXd B = Eigen::VectorXd::Zero(2 * N);
+    for (int sweep = 0; sweep < 20000; ++sweep)
+        for (int j = 0; j < 2 * N; ++j) {
+            const double r = g[j] + H.row(j).dot(B) - H(j, j) * B[j];
+            B[j] = std::clamp(-r / H(j, j), -bound, bound);
+        }
+    // (Measured 2.7e-6 and, with r_v / 100, 2.7e-10: here the bias falls as r_v^2.)
+    EXPECT_LE((U - B).lpNorm<Eigen::Infinity>(), 1e-3 * rv) << "within O(r_v) of the box-constrained optimum";
+    // A smaller dummy weight gets closer.
+    o.cgmres_dummy_weight = rv / 100;
+    Cgmres<2, 2> tight(m, N, o);
+    ASSERT_EQ(tight.initialise(ocp, x0.data()).status, SolveStatus::Converged);
+    const Eigen::VectorXd Ut = Eigen::Map<const Eigen::VectorXd>(tight.inputs().data(), 2 * N);
+    EXPECT_LE((Ut - B).lpNorm<Eigen::Infinity>(), 1e-3 * rv / 100);
+}
+
+// In closed loop with bounds that bind at first: every applied input within its bounds,
+// converged after the transient.
+TEST(CgmresBounds, ClosedLoopRespectsTheBounds) {
+    const climb_model m = lq_model();
+    const int N = 10;
+    const double bound = 0.4, dt = 0.01;
+    const Ocp ocp = lq_ocp(m, N, bound);
+    OptimizerOptions o = default_options("cgmres");
+    o.update_period = dt;
+    Cgmres<2, 2> solver(m, N, o);
+    Eigen::Vector2d x(-0.5, 0.8);
+    SolveStats st;
+    int saturated = 0;
+    for (int update = 0; update < 400; ++update) {
+        st = solver.solve(ocp, x.data());
+        ASSERT_NE(st.status, SolveStatus::NonFinite);
+        for (double u : solver.inputs()) ASSERT_LT(std::fabs(u), bound);
+        saturated += std::fabs(solver.inputs()[0]) > bound - 1e-2 || std::fabs(solver.inputs()[1]) > bound - 1e-2;
+        x += dt * Eigen::Vector2d(solver.inputs()[0], solver.inputs()[1]);
+    }
+    EXPECT_GE(saturated, 10) << "the first input must saturate for a while";
+    EXPECT_EQ(st.status, SolveStatus::Converged) << "kkt " << st.kkt;
+}
+
+// With the cvodes integrator (flow, cost quadrature and its gradient by CVODES) the
+// stationarity is that of the exact integral: the same optimum.
+TEST(CgmresIntegrators, CvodesGivesTheKnownOptimum) {
+    const climb_model m = lq_model();
+    const int N = 10;
+    Ocp ocp = lq_ocp(m, N, kInf);
+    ocp.integrator = Integrator::Cvodes;
+    OptimizerOptions o = default_options("cgmres");
+    o.update_period = 0.01;
+    Cgmres<2, 2> solver(m, N, o);
+    const Eigen::Vector2d x0(0.2, 0.3);
+    const SolveStats st = solver.initialise(ocp, x0.data());
+    EXPECT_EQ(st.status, SolveStatus::Converged) << to_string(st.status) << " kkt " << st.kkt;
+    const Eigen::VectorXd U_opt = lq_optimum(ocp.p, x0, N, ocp.stage_length(), false);
+    EXPECT_LE(max_abs_diff(solver.inputs(), U_opt), 1e-6);
+    // And an update: the continuation runs through CVODES too.
+    const SolveStats up = solver.solve(ocp, x0.data());
+    EXPECT_NE(up.status, SolveStatus::NonFinite);
+    EXPECT_LE(up.kkt, 1e-6);
+}
+
+namespace {
+
+// The reference climbing OCP of test_sqp.cpp at the nominal pose.
+Ocp climbing_ocp(const climb_model& m) {
+    Ocp ocp = reference_ocp(m);
+    for (int k = 0; k <= m.ntips; ++k) {
+        ocp.p[m.p_qh + k] = 0.3 + 0.1 * k;
+        ocp.p[m.p_sh + k] = 10.0;
+    }
+    for (int k = 0; k < m.ntips; ++k) ocp.p[m.p_sm + k] = ocp.p[m.p_smf + k] = 1.0;
+    for (int i = 0; i < m.nu; ++i) ocp.p[m.p_su + i] = 1.0;
+    for (double x : {-0.6, -0.3, 0.0, 0.3, 0.6})  // the grid wall of spec section 6
+        for (int j = 0; j < 14; ++j) ocp.holds.insert(ocp.holds.end(), {x, 0.3 * j, 0.8, 15.0});
+    return ocp;
+}
+
+std::vector<WallHold> grid_wall() {
+    std::vector<WallHold> wall;
+    int id = 0;
+    for (int j = 0; j < 14; ++j)
+        for (double x : {-0.6, -0.3, 0.0, 0.3, 0.6}) wall.push_back({id++, x, 0.3 * j, 0.8, 15u});
+    return wall;
+}
+
+}  // namespace
+
+// From sqp's optimum (bounds and a joint limit active), cgmres's Newton-GMRES finds
+// the dummy-input optimum nearby: within its formulation's tolerance, set by r_v (the
+// dummies' bias) and rho (the joint-limit penalty lets the pelvis past its limit by
+// ~1/rho): 1.4e-3 in the inputs with the defaults, 1.4e-5 with r_v = 1e-4, rho = 1e7.
+TEST(CgmresClimbing, AgreesWithSqpOnTheReferenceOcp) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    const Ocp ocp = climbing_ocp(*m);
+    const std::vector<double> x0(m->x_nominal, m->x_nominal + m->nx);
+    auto sqp = make_optimizer("sqp", *m, ocp.stages);
+    const SolveStats s = sqp->solve(ocp, x0.data());
+    ASSERT_EQ(s.status, SolveStatus::Converged) << to_string(s.status) << " kkt " << s.kkt;
+
+    struct Case {
+        double rv, rho, input_tol, cost_tol;
+    };
+    for (const Case c : {Case{0.01, 1e5, 3e-3, 1e-5}, Case{1e-4, 1e7, 5e-5, 1e-7}}) {
+        OptimizerOptions o = default_options("cgmres");
+        o.update_period = 0.01;
+        o.cgmres_dummy_weight = c.rv;
+        o.cgmres_limit_weight = c.rho;
+        Cgmres<12, 12> cg(*m, ocp.stages, o);
+        cg.set_guess(sqp->states(), sqp->inputs());
+        const SolveStats st = cg.initialise(ocp, x0.data());
+        ASSERT_EQ(st.status, SolveStatus::Converged) << to_string(st.status) << " kkt " << st.kkt << " r_v " << c.rv;
+        double err = 0.0;
+        for (std::size_t i = 0; i < sqp->inputs().size(); ++i)
+            err = std::max(err, std::fabs(cg.inputs()[i] - sqp->inputs()[i]));
+        EXPECT_LE(err, c.input_tol) << "r_v " << c.rv << " rho " << c.rho;
+        EXPECT_NEAR(st.cost, s.cost, c.cost_tol * std::fabs(s.cost)) << "r_v " << c.rv;
+        for (double u : cg.inputs()) EXPECT_LT(std::fabs(u), 2.0);
+    }
+}
+
+// The Euler scheme (generated Hamiltonian gradient) solves its own, coarser OCP: it
+// converges there, and differs from sqp's optimum by the rectangle rule's error.
+TEST(CgmresClimbing, EulerSchemeConvergesOnTheReferenceOcp) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    const Ocp ocp = climbing_ocp(*m);
+    const std::vector<double> x0(m->x_nominal, m->x_nominal + m->nx);
+    auto sqp = make_optimizer("sqp", *m, ocp.stages);
+    ASSERT_EQ(sqp->solve(ocp, x0.data()).status, SolveStatus::Converged);
+    OptimizerOptions o = default_options("cgmres");
+    o.update_period = 0.01;
+    o.cgmres_euler = true;
+    Cgmres<12, 12> cg(*m, ocp.stages, o);
+    cg.set_guess(sqp->states(), sqp->inputs());
+    const SolveStats st = cg.initialise(ocp, x0.data());
+    EXPECT_EQ(st.status, SolveStatus::Converged) << to_string(st.status) << " kkt " << st.kkt;
+    double err = 0.0;
+    for (std::size_t i = 0; i < sqp->inputs().size(); ++i) err = std::max(err, std::fabs(cg.inputs()[i] - sqp->inputs()[i]));
+    EXPECT_GT(err, 1e-3) << "the rectangle rule is a different OCP";
+    EXPECT_LT(err, 1.0);
+}
+
+TEST(CgmresClimbing, RegistryBuildsIt) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    const auto names = optimizer_names();
+    EXPECT_NE(std::find(names.begin(), names.end(), "cgmres"), names.end());
+    auto opt = make_optimizer("cgmres", *m, 20);
+    EXPECT_STREQ(opt->name(), "cgmres");
+    EXPECT_STREQ(opt->version(), "1");
+    Ocp ocp = climbing_ocp(*m);
+    const std::vector<double> x0(m->x_nominal, m->x_nominal + m->nx);
+    EXPECT_THROW(opt->solve(ocp, x0.data()), std::invalid_argument) << "no update period: neither set nor shift_fraction";
+}
+
+// The closed loop of spec section 4 with cgmres at dt_ctrl 0.01 (C/GMRES wants small
+// steps): the grid wall hold by hold (the bar of test_closed_loop.cpp).
+TEST(CgmresClimbing, ClimbsTheGridWallHoldByHold) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    ClimbOptions o;
+    o.optimizer = "cgmres";
+    o.dt_ctrl = 0.01;
+    const ClimbResult r = climb::solver::climb(*m, grid_wall(), o);
+    EXPECT_EQ(r.status, "climbed");
+    EXPECT_EQ(r.solver_failures, 0);
+    EXPECT_TRUE(r.metrics.climbed) << "best height " << r.metrics.best_height;
+    EXPECT_LT(r.metrics.climb_time, o.time_limit);
+    EXPECT_GE(r.metrics.share_support_ge3, 0.85);
+    EXPECT_GE(r.metrics.support_min, 2);
+    EXPECT_EQ(r.metrics.downward_regrasps, 0);
+    for (const auto& seq : r.metrics.hold_sequence) EXPECT_GE(seq.size(), 4u);
+}
