@@ -6,7 +6,7 @@
 #   generated/          the C the generator wrote for each robot (a copy of the build's)
 #   bench_codegen.txt   ns per call, generated code beside the hand-written Eigen model
 #   bench_codegen.json  the same, machine-readable (Google Benchmark's format)
-#   bench_solvers.txt   per-update solve times of rti and sqp over closed-loop climbs
+#   bench_solvers.txt   per-update solve times of every optimiser over closed-loop climbs
 #   bench_solvers.csv   the same rows as CSV
 # The climbing pipeline (climb run / sweep / report) joins here as it lands.
 set -euo pipefail

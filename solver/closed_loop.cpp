@@ -347,6 +347,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     plant.reset(x.data());
 
     ClimbResult r;
+    r.solver_version = solver->version();
     std::vector<ClimbSample> samples;
     std::vector<double> plan, u(nu);
     int plan_age = 0;
@@ -366,6 +367,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         const SolveStats st = solver->solve(ocp, x.data());
         ++r.updates;
         iterations += st.iterations;
+        r.final_cost = st.cost;
         r.solve_seconds.push_back(st.seconds);
         const bool failed = st.status == SolveStatus::QpFailed || st.status == SolveStatus::NonFinite ||
                             st.status == SolveStatus::LineSearchFailed;
@@ -384,7 +386,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         if (o.record_trace)
             r.trace.push_back({t, x, u, tips, qh, o.release == Release::Arbitrated ? arbitration.flying() : -1,
                                st.seconds, st.iterations, st.qp_iterations, st.line_search_cuts, st.kkt,
-                               to_string(st.status)});
+                               st.cost, to_string(st.status)});
 
         // The plant, integrated by CVODE over the update with u held. A plant that
         // cannot be integrated ends the run (its metrics up to here stay).

@@ -75,6 +75,7 @@ struct ClimbTraceRow {
     int qp_iterations;     // interior-point iterations, summed over them
     int line_search_cuts;
     double kkt;            // KKT residual at the end of the update
+    double cost;           // the plan's cost J at the end of the update
     const char* status;
 };
 
@@ -85,7 +86,9 @@ struct ClimbResult {
     int updates = 0;
     int solver_failures = 0;            // updates whose status was a failure
     double mean_iterations = 0.0;
+    double final_cost = 0.0;            // the cost J of the last update's plan
     std::string status;                 // "climbed", "time_limit", or the first failure
+    std::string solver_version;         // Optimizer::version() of the closed loop's optimiser
     std::vector<ClimbTraceRow> trace;
 };
 

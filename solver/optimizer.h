@@ -76,7 +76,7 @@ public:
     virtual void set_guess(const std::vector<double>& states, const std::vector<double>& inputs) = 0;
 };
 
-// `rti` and `sqp` (and later the others): names, and construction by name.
+// Every optimiser: names, and construction by name.
 std::vector<std::string> optimizer_names();
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const climb_model& model, int stages,
                                           const OptimizerOptions* options = nullptr);

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "climbmpc/model.h"
@@ -39,11 +40,17 @@ struct Row {
 };
 
 struct Setup {
-    std::string solver = "rti";
-    Integrator integrator = Integrator::Discrete;
-    WarmStart warm_start = WarmStart::Keep;
-    int stages = 20, holds = 70;
-    double seconds = 60.0;
+    std::string solver;
+    Integrator integrator;
+    WarmStart warm_start;
+    int stages, holds;
+    double seconds;          // time limit of the climb
+    std::string algorithm;   // nlopt: "slsqp" (its default), "lbfgs", "mma"; empty: the default
+    int repetitions;         // 0: --repetitions
+    Setup(std::string solver_, Integrator integrator_, WarmStart warm_start_, int stages_, int holds_,
+          double seconds_, std::string algorithm_ = "", int repetitions_ = 0)
+        : solver(std::move(solver_)), integrator(integrator_), warm_start(warm_start_), stages(stages_),
+          holds(holds_), seconds(seconds_), algorithm(std::move(algorithm_)), repetitions(repetitions_) {}
 };
 
 int g_repetitions = 1;
@@ -53,6 +60,7 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
     o.optimizer = s.solver;
     OptimizerOptions oo = default_options(s.solver);
     oo.warm_start = s.warm_start;
+    if (!s.algorithm.empty()) oo.nlopt_algorithm = s.algorithm;
     o.optimizer_options = oo;
     o.integrator = s.integrator;
     o.stages = s.stages;
@@ -61,7 +69,9 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
     ClimbResult r = climb::solver::climb(m, grid_wall(s.holds), o);
     // The climb is deterministic, so repetitions make the same updates: each update's
     // time is its fastest repetition (what this shared machine's noise did not add).
-    const int repetitions = s.integrator == Integrator::Cvodes ? 1 : g_repetitions;  // CVODES: seconds per update
+    const int repetitions = s.repetitions > 0 ? s.repetitions
+                            : s.integrator == Integrator::Cvodes ? 1  // CVODES: seconds per update
+                                                                 : g_repetitions;
     for (int rep = 1; rep < repetitions; ++rep) {
         const ClimbResult again = climb::solver::climb(m, grid_wall(s.holds), o);
         if (again.solve_seconds.size() != r.solve_seconds.size()) continue;
@@ -69,18 +79,20 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
             r.solve_seconds[i] = std::min(r.solve_seconds[i], again.solve_seconds[i]);
     }
     r.solve_time = solve_time_stats(r.solve_seconds, dt);
-    return {s.solver, s.integrator == Integrator::Discrete ? "discrete" : "cvodes", to_string(s.warm_start), m.name,
+    const std::string label = s.solver == "nlopt" ? "nlopt/" + (s.algorithm.empty() ? oo.nlopt_algorithm : s.algorithm)
+                                                  : s.solver;
+    return {label, s.integrator == Integrator::Discrete ? "discrete" : "cvodes", to_string(s.warm_start), m.name,
             s.stages, s.holds, r.solve_time.median, r.solve_time.p95, r.solve_time.max, r.mean_iterations, r.updates,
             r.solver_failures, r.metrics.climbed};
 }
 
 void header() {
-    std::printf("%-6s %-9s %-10s %-13s %6s %6s %10s %10s %10s %7s %8s %8s %s\n", "solver", "integr.", "warm", "robot",
+    std::printf("%-12s %-9s %-10s %-13s %6s %6s %10s %10s %10s %7s %8s %8s %s\n", "solver", "integr.", "warm", "robot",
                 "stages", "holds", "median_ms", "p95_ms", "max_ms", "iters", "updates", "failures", "climbed");
 }
 
 void print(const Row& r) {
-    std::printf("%-6s %-9s %-10s %-13s %6d %6d %10.3f %10.3f %10.3f %7.2f %8d %8d %s\n", r.solver.c_str(),
+    std::printf("%-12s %-9s %-10s %-13s %6d %6d %10.3f %10.3f %10.3f %7.2f %8d %8d %s\n", r.solver.c_str(),
                 r.integrator.c_str(), r.warm_start.c_str(), r.robot.c_str(), r.stages, r.holds, r.median_ms, r.p95_ms,
                 r.max_ms, r.iterations, r.updates, r.failures, r.climbed ? "yes" : "no");
     std::fflush(stdout);
@@ -130,11 +142,21 @@ int main(int argc, char** argv) {
     const climb_model* predicted = climb_model_find((robot + "_qhp").c_str());
     const double whole = quick ? 0.5 : seconds;  // until the goal, or the time limit
     header();
-    // Every solver and integrator on the reference scenario, over a whole climb. The
-    // CVODES integrator is slow (Debian's SUNDIALS, tolerances 1e-10): a short stretch.
-    // Every registered optimiser, with its own default warm start.
-    for (const std::string& name : optimizer_names())
-        run(*m, {name, Integrator::Discrete, default_options(name).warm_start, 20, 70, whole});
+    // Every registered optimiser and integrator on the reference scenario, with its own
+    // defaults (warm start included), over a whole climb; except:
+    //  * nlopt's default SLSQP, ~0.3-1 s per update (its dense subproblem over 240
+    //    inputs): the first 3 s of the climb, one run; L-BFGS beside it, a whole climb;
+    //  * the CVODES integrator (Debian's SUNDIALS, tolerances 1e-10, 0.4-5 s per
+    //    update): a short stretch, one run.
+    for (const std::string& name : optimizer_names()) {
+        Setup s{name, Integrator::Discrete, default_options(name).warm_start, 20, 70, whole};
+        if (name == "nlopt") {
+            s.seconds = std::min(whole, 3.0);
+            s.repetitions = 1;
+        }
+        run(*m, s);
+        if (name == "nlopt") run(*m, {name, Integrator::Discrete, default_options(name).warm_start, 20, 70, whole, "lbfgs"});
+    }
     for (const std::string& name : optimizer_names())
         run(*m, {name, Integrator::Cvodes, default_options(name).warm_start, 20, 70,
                  quick ? 0.02 : (name == "rti" ? 0.3 : 0.1)});
