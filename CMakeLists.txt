@@ -34,6 +34,8 @@ set(CLIMB_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 
 add_subdirectory(codegen)
 add_subdirectory(solver)
+# Wall files and the `climb` command's pieces.
+add_subdirectory(cli)
 # The hand-written Eigen model: ground truth for the tests, the competitor in benchmarks.
 add_subdirectory(tests/reference)
 add_subdirectory(codegen/bench)

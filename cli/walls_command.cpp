@@ -1,0 +1,195 @@
+#include "cli/walls_command.h"
+
+#include <CLI/CLI.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/wall_families.h"
+#include "cli/wall_file.h"
+
+#ifndef CLIMB_SOURCE_DIR
+#define CLIMB_SOURCE_DIR "."
+#endif
+
+namespace climb::walls {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kOk = 0;
+constexpr int kBadInput = 2;
+
+// Wall files named by the arguments: files as given, folders' *.yaml in name order.
+std::vector<std::string> wall_files(const std::vector<std::string>& args, bool& missing) {
+    std::vector<std::string> files;
+    for (const std::string& a : args) {
+        std::error_code ec;
+        if (fs::is_directory(a, ec)) {
+            std::vector<std::string> found;
+            for (const auto& entry : fs::directory_iterator(a, ec)) {
+                if (entry.is_regular_file() && entry.path().extension() == ".yaml") found.push_back(entry.path().string());
+            }
+            std::sort(found.begin(), found.end());
+            files.insert(files.end(), found.begin(), found.end());
+        } else if (fs::exists(a, ec)) {
+            files.push_back(a);
+        } else {
+            std::cerr << "climb walls: " << a << ": no such file or folder\n";
+            missing = true;
+        }
+    }
+    return files;
+}
+
+int run_list(std::vector<std::string> dirs) {
+    if (dirs.empty()) dirs.push_back(std::string(CLIMB_SOURCE_DIR) + "/walls");
+    bool bad = false;
+    const std::vector<std::string> files = wall_files(dirs, bad);
+    std::vector<std::vector<std::string>> rows = {{"name", "holds", "size_m", "goal_m", "hash", "path"}};
+    for (const std::string& f : files) {
+        try {
+            const Wall w = load_wall(f);
+            rows.push_back({w.name, std::to_string(w.holds.size()),
+                            format_number(w.width) + "x" + format_number(w.height), format_number(w.goal_height),
+                            wall_hash(w), f});
+        } catch (const WallError& e) {
+            std::cerr << e.what() << "\n";
+            bad = true;
+        }
+    }
+    std::vector<std::size_t> widths(rows.front().size(), 0);
+    for (const auto& r : rows) {
+        for (std::size_t i = 0; i < r.size(); ++i) widths[i] = std::max(widths[i], r[i].size());
+    }
+    for (const auto& r : rows) {
+        std::string line;
+        for (std::size_t i = 0; i < r.size(); ++i) {
+            line += r[i];
+            if (i + 1 < r.size()) line += std::string(widths[i] - r[i].size() + 2, ' ');
+        }
+        std::cout << line << "\n";
+    }
+    return bad ? kBadInput : kOk;
+}
+
+int run_validate(const std::vector<std::string>& files) {
+    bool bad = false;
+    for (const std::string& f : files) {
+        try {
+            const Wall w = load_wall(f);
+            std::cout << "ok  " << f << " (" << w.holds.size() << " holds, " << wall_hash(w) << ")\n";
+        } catch (const WallError& e) {
+            std::cerr << e.what() << "\n";
+            bad = true;
+        }
+    }
+    return bad ? kBadInput : kOk;
+}
+
+struct GenerateArgs {
+    std::string family;
+    std::uint64_t seed = 0;
+    std::string name, description, output;
+    bool force = false;
+    FamilyParams params;
+    std::vector<std::pair<std::string, CLI::Option*>> param_options;
+};
+
+int run_generate(GenerateArgs& a) {
+    const std::vector<FamilyParam> used = family_parameters(a.family);
+    if (used.empty()) {
+        std::cerr << "climb walls generate: unknown family '" << a.family << "' (known:";
+        for (const auto& n : family_names()) std::cerr << " " << n;
+        std::cerr << ")\n";
+        return kBadInput;
+    }
+    // The command that makes this wall again: the given parameters, in table order.
+    std::string command = "climb walls generate " + a.family + " --seed " + std::to_string(a.seed);
+    for (const auto& [name, option] : a.param_options) {
+        if (option->count() == 0) continue;
+        const bool read = std::any_of(used.begin(), used.end(), [&](const FamilyParam& q) { return name == q.name; });
+        if (!read) {
+            std::cerr << "climb walls generate: family " << a.family << " has no parameter --" << name << " (its parameters:";
+            for (const FamilyParam& q : used) std::cerr << " --" << q.name;
+            std::cerr << ")\n";
+            return kBadInput;
+        }
+        command += " --" + name + " " + option->as<std::string>();
+    }
+    Wall wall;
+    try {
+        wall = generate_wall(a.family, a.params, a.seed);
+        if (!a.name.empty()) wall.name = a.name;
+        if (!a.description.empty()) wall.description = a.description;
+        if (!a.name.empty()) command += " --name " + a.name;
+        YAML::Node generator = YAML::Load(wall.generator);
+        generator["command"] = command;
+        YAML::Emitter flow;
+        flow << YAML::Flow << generator;
+        wall.generator = flow.c_str();
+        wall = parse_wall(write_wall(wall), a.output.empty() ? "<stdout>" : a.output);  // canonical provenance
+    } catch (const std::exception& e) {
+        std::cerr << "climb " << e.what() << "\n";
+        return kBadInput;
+    }
+    const std::string text = write_wall(wall);
+    if (a.output.empty()) {
+        std::cout << text;
+        return kOk;
+    }
+    std::error_code ec;
+    if (fs::exists(a.output, ec) && !a.force) {
+        std::cerr << "climb walls generate: " << a.output << " exists (--force to overwrite)\n";
+        return kBadInput;
+    }
+    std::ofstream out(a.output, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) {
+        std::cerr << "climb walls generate: cannot write " << a.output << "\n";
+        return kBadInput;
+    }
+    std::cout << "wrote " << a.output << " (" << wall.holds.size() << " holds, " << wall_hash(wall) << ")\n";
+    return kOk;
+}
+
+}  // namespace
+
+void add_walls_command(CLI::App& app, int* exit_code) {
+    CLI::App* walls = app.add_subcommand("walls", "List, validate and generate wall files (walls/README.md)");
+    walls->require_subcommand(1);
+
+    auto dirs = std::make_shared<std::vector<std::string>>();
+    CLI::App* list = walls->add_subcommand("list", "One line per wall: name, holds, size, goal, hash, path");
+    list->add_option("DIR", *dirs, "Folders (their *.yaml) or files; default: the source tree's walls/");
+    list->callback([dirs, exit_code] { *exit_code = run_list(*dirs); });
+
+    auto files = std::make_shared<std::vector<std::string>>();
+    CLI::App* validate = walls->add_subcommand("validate", "Check wall files; exit code 2 if any is bad");
+    validate->add_option("FILES", *files, "Wall files")->required();
+    validate->callback([files, exit_code] { *exit_code = run_validate(*files); });
+
+    auto gen = std::make_shared<GenerateArgs>();
+    CLI::App* generate = walls->add_subcommand("generate", "Make a wall of a family from a seed (YAML to stdout or -o)");
+    generate->add_option("FAMILY", gen->family, "grid, uniform, poisson, ladder or crux")->required();
+    generate->add_option("--seed", gen->seed, "Seed of std::mt19937_64")->required();
+    generate->add_option("--name", gen->name, "Wall name (default FAMILY_SEED)");
+    generate->add_option("--description", gen->description, "Wall description");
+    generate->add_option("-o,--output", gen->output, "Write to this file instead of stdout");
+    generate->add_flag("--force", gen->force, "Overwrite an existing output file");
+    for (const FamilyParam& q : all_family_parameters()) {
+        CLI::Option* o = q.real ? generate->add_option("--" + std::string(q.name), gen->params.*q.real, q.help)
+                                : generate->add_option("--" + std::string(q.name), gen->params.*q.integer, q.help);
+        gen->param_options.emplace_back(q.name, o);
+    }
+    generate->callback([gen, exit_code] { *exit_code = run_generate(*gen); });
+}
+
+}  // namespace climb::walls
