@@ -11,3 +11,41 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 target_link_libraries(climb_walls PUBLIC yaml-cpp CLI11::CLI11 PRIVATE PkgConfig::XXHASH)
 
+
+# The `climb` program: runs, sweeps and the results folder (README "The climb program").
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json REQUIRED)
+# libcsv (Debian libcsv-dev): a plain C library with no CMake or pkg-config file.
+find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(CSV_LIBRARY csv REQUIRED)
+
+# What built it (meta.json): configure-time facts, and the git revision at every build.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+get_directory_property(climb_compile_options COMPILE_OPTIONS)
+string(JOIN " " CLIMB_CXX_FLAGS_ALL ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}} ${climb_compile_options})
+configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.h @ONLY)
+add_custom_target(climb_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/git_revision.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_revision.h
+  COMMENT "git revision for meta.json")
+
+add_library(climb_cli STATIC
+  csv.cpp
+  parameters.cpp
+  run_spec.cpp
+  run_climb.cpp
+  sweep_file.cpp
+  results.cpp
+  progress.cpp
+  sweep_runner.cpp
+  meta.cpp)
+add_dependencies(climb_cli climb_git_revision)
+target_include_directories(climb_cli PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CSV_INCLUDE_DIR})
+target_link_libraries(climb_cli PUBLIC climb_walls climb_solver fmt::fmt nlohmann_json::nlohmann_json
+                      PRIVATE ${CSV_LIBRARY} PkgConfig::XXHASH Threads::Threads)
+
+add_executable(climb main.cpp)
+target_include_directories(climb PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(climb PRIVATE climb_cli)

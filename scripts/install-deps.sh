@@ -15,6 +15,8 @@ packages=(
   libcli11-dev             # command lines
   libfmt-dev               # formatting
   nlohmann-json3-dev       # meta.json
+  libxxhash-dev            # content hashes of walls and run ids
+  libcsv-dev               # CSV results (quoting writer, parser for --resume and reports)
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev         # benchmark programs
 )

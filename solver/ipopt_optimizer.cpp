@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +28,15 @@ namespace {
 
 using Ipopt::Index;
 using Ipopt::Number;
+
+// Debian's MUMPS is the sequential build, whose Fortran modules keep global state:
+// two Ipopt solves at once in one process abort inside DMUMPS (seen with `climb
+// sweep -j 2`). One Ipopt call at a time per process; the solve time is counted
+// from when the lock is held.
+std::mutex& ipopt_mutex() {
+    static std::mutex m;
+    return m;
+}
 
 constexpr double kIpoptInf = 1e19;  // Ipopt's nlp_{lower,upper}_bound_inf
 constexpr double kWarmMu = 1e-7;     // mu_init from the previous solution (with its multipliers)
@@ -491,7 +501,10 @@ IpoptOptimizer::IpoptOptimizer(const climb_model& m, int stages, const Optimizer
     if (app.Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("IpoptOptimizer: Ipopt failed to initialise");
 }
 
-IpoptOptimizer::~IpoptOptimizer() = default;
+IpoptOptimizer::~IpoptOptimizer() {
+    const std::lock_guard<std::mutex> one_at_a_time(ipopt_mutex());  // MUMPS's clean-up, too
+    impl_.reset();
+}
 
 const char* IpoptOptimizer::version() const { return CLIMB_IPOPT_VERSION; }
 const std::vector<double>& IpoptOptimizer::states() const { return impl_->X; }
@@ -513,6 +526,7 @@ void IpoptOptimizer::set_guess(const std::vector<double>& states, const std::vec
 }
 
 SolveStats IpoptOptimizer::solve(const Ocp& ocp, const double* x0) {
+    const std::lock_guard<std::mutex> one_at_a_time(ipopt_mutex());
     const auto start = std::chrono::steady_clock::now();
     Impl& s = *impl_;
     const climb_model& m = s.m;

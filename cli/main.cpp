@@ -1,0 +1,269 @@
+// climb: run one climb or a sweep of them, list what is available (README
+// "The climb program"). Exit codes: 0 every run done (climbed or not), 2 bad
+// input, 3 some runs errored (they are in runs.csv with their error), 130
+// interrupted (Ctrl-C; the rows written are whole, --resume continues).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "build_info.h"
+#include "cli/meta.h"
+#include "cli/parameters.h"
+#include "cli/results.h"
+#include "cli/run_climb.h"
+#include "cli/sweep_file.h"
+#include "cli/sweep_runner.h"
+#include "cli/wall_file.h"
+#include "cli/walls_command.h"
+#include "climbmpc/model.h"
+#include "solver/optimizer.h"
+
+namespace fs = std::filesystem;
+using namespace climb::cli;
+
+namespace {
+
+constexpr int kOk = 0, kBadInput = 2, kRunErrors = 3, kInterrupted = 130;
+
+std::atomic<bool> g_stop{false};
+
+// First Ctrl-C: start no more runs, finish those under way. Second: leave now
+// (every row already written is whole: each is one write()).
+extern "C" void on_interrupt(int) {
+    if (g_stop.exchange(true)) _exit(kInterrupted);
+    const char msg[] = "\nclimb: interrupted; finishing the runs under way (Ctrl-C again to leave at once)\n";
+    [[maybe_unused]] ssize_t n = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+}
+
+const char* solver_description(const std::string& name) {
+    if (name == "rti") return "real-time iteration: one SQP step per update (more on demand), Riccati QP";
+    if (name == "sqp") return "SQP to convergence at every update, exact Hessian near the optimum";
+    if (name == "nlopt") return "single shooting, adjoint gradients, through NLopt (slsqp; lbfgs, mma)";
+    if (name == "ipopt") return "the full multiple-shooting NLP through Ipopt, exact sparse derivatives";
+    if (name == "cgmres") return "Ohtsuka's continuation/GMRES: the optimality conditions traced in time";
+    return "";
+}
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+ResultsFolder::Mode results_mode(bool resume, bool force) {
+    return resume ? ResultsFolder::Mode::Resume : force ? ResultsFolder::Mode::Force : ResultsFolder::Mode::New;
+}
+
+void print_summary(const RunRecord& r) {
+    const auto& m = r.result.metrics;
+    const auto& t = r.result.solve_time;
+    std::printf("%s (%s) · %s · %s %s · %s\n", r.spec.wall ? r.spec.wall->name.c_str() : "?", r.spec.wall_file.c_str(),
+                r.spec.robot.c_str(), r.spec.solver.c_str(), r.solver_version.c_str(), r.spec.integrator.c_str());
+    if (r.status == "error") {
+        std::printf("error: %s\n", r.error.c_str());
+        if (r.result.updates == 0) return;
+    } else if (m.climbed) {
+        std::printf("climbed in %.2f s (goal %.2f m)\n", m.climb_time, r.spec.wall->goal_height);
+    } else {
+        std::printf("not climbed: best height %.2f m of %.2f m\n", m.best_height, r.spec.wall->goal_height);
+    }
+    std::printf("holds per limb:\n");
+    for (std::size_t k = 0; k < m.hold_sequence.size(); ++k) {
+        std::string seq;
+        for (int h : m.hold_sequence[k]) seq += " " + std::to_string(h);
+        std::printf("  %-12s%s\n", k < r.limb_names.size() ? r.limb_names[k].c_str() : "?", seq.empty() ? " (none)" : seq.c_str());
+    }
+    std::printf("support: min %d, at least 3 limbs %.1f%% of the time; downward regrasps %d\n", m.support_min,
+                100 * m.share_support_ge3, m.downward_regrasps);
+    std::printf("solve time: median %.3f ms, p95 %.3f ms, max %.3f ms (real-time factor %.1f); %d updates, %d failed%s%s\n",
+                t.median, t.p95, t.max, t.realtime_factor, r.result.updates, r.result.solver_failures,
+                r.first_failure.empty() ? "" : ", first: ", r.first_failure.c_str());
+}
+
+int run_command(const std::string& wall_file, const std::string& robot, const std::string& solver,
+                const std::string& integrator, const std::vector<std::string>& sets, unsigned seed, const std::string& out,
+                bool trace, bool resume, bool force) {
+    RunSpec spec;
+    try {
+        spec.wall = std::make_shared<const climb::walls::Wall>(climb::walls::load_wall(wall_file));
+        spec.wall_hash = climb::walls::wall_hash(*spec.wall);
+        spec.wall_file = wall_file;
+        spec.robot = robot;
+        spec.solver = solver;
+        spec.integrator = integrator;
+        spec.seed = seed;
+        spec.trace = trace;
+        for (const std::string& s : sets) {
+            auto [k, v] = split_assignment(s);
+            spec.parameters[k] = v;
+        }
+        if (!climb_model_find(robot.c_str())) throw std::invalid_argument("unknown robot '" + robot + "' (climb robots)");
+        if (integrator != "discrete" && integrator != "cvodes")
+            throw std::invalid_argument("integrator '" + integrator + "' is not discrete or cvodes");
+        make_run_options(solver, spec.wall->goal_height, spec.wall->sigma ? &*spec.wall->sigma : nullptr, spec.parameters);
+        spec.run_id = make_run_id(spec);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "climb run: %s\n", e.what());
+        return kBadInput;
+    }
+    try {
+        ResultsFolder results(out, results_mode(resume, force));
+        for (const std::string& n : results.notes()) std::fprintf(stderr, "climb run: %s\n", n.c_str());
+        MetaInfo meta{"run", "", "", utc_now(), "", 1, nullptr, ""};
+        const RunRecord r = run_climb(spec);
+        results.write(r);
+        SweepSummary sum;
+        sum.total = sum.finished = 1;
+        sum.climbed = r.status == "climbed";
+        sum.errors = r.status == "error";
+        meta.end_time = utc_now();
+        meta.summary = &sum;
+        meta.sweep_text = fmt::format("run --wall {} --robot {} --solver {} --integrator {} --seed {}", wall_file, robot,
+                                      solver, integrator, seed);
+        for (const std::string& s : sets) meta.sweep_text += " --set " + s;
+        results.write_meta(meta_json(meta));
+        print_summary(r);
+        std::printf("results: %s/runs.csv (run %s)\n", out.c_str(), r.spec.run_id.c_str());
+        return r.status == "error" ? kRunErrors : kOk;
+    } catch (const ResultsError& e) {
+        std::fprintf(stderr, "climb run: %s\n", e.what());
+        return kBadInput;
+    }
+}
+
+int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool resume, bool force, bool trace) {
+    const bool bundled = sweep_path.empty();
+    if (bundled) sweep_path = std::string(CLIMB_SOURCE_DIR) + "/sweeps/default.yaml";
+    std::vector<RunSpec> runs;
+    Sweep sweep;
+    try {
+        sweep = load_sweep(sweep_path);
+        runs = expand_sweep(sweep);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "climb sweep: %s\n", e.what());
+        return kBadInput;
+    }
+    for (RunSpec& r : runs) r.trace = trace;
+    if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    try {
+        const std::string previous = resume && fs::exists(out + "/meta.json") ? read_text(out + "/meta.json") : "";
+        ResultsFolder results(out, results_mode(resume, force));
+        for (const std::string& n : results.notes()) std::fprintf(stderr, "climb sweep: %s\n", n.c_str());
+        MetaInfo meta{"sweep", bundled ? "sweeps/default.yaml (bundled)" : sweep_path, sweep.text, utc_now(), "", jobs,
+                      nullptr, previous};
+        results.write_meta(meta_json(meta));
+        std::fprintf(stderr, "climb sweep: %zu runs (%zu already done) on %d threads into %s\n", runs.size(),
+                     results.done().size(), jobs, out.c_str());
+        std::signal(SIGINT, on_interrupt);
+        std::signal(SIGTERM, on_interrupt);
+        const SweepSummary sum = run_sweep(runs, jobs, results, g_stop);
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
+        meta.end_time = utc_now();
+        meta.summary = &sum;
+        results.write_meta(meta_json(meta));
+        std::printf("%d runs: %d climbed, %d not climbed, %d errors%s%s\n", sum.finished, sum.climbed,
+                    sum.finished - sum.climbed - sum.errors, sum.errors,
+                    sum.skipped ? fmt::format(" ({} done before, skipped)", sum.skipped).c_str() : "",
+                    sum.interrupted ? "; interrupted: --resume runs the rest" : "");
+        std::printf("results: %s (runs.csv, grasps.csv, solve_times/, meta.json)\n", out.c_str());
+        if (sum.interrupted) return kInterrupted;
+        return sum.errors ? kRunErrors : kOk;
+    } catch (const ResultsError& e) {
+        std::fprintf(stderr, "climb sweep: %s\n", e.what());
+        return kBadInput;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "climb sweep: %s\n", e.what());
+        return kRunErrors;
+    }
+}
+
+int solvers_command() {
+    const climb_model* m = climb_model_find("patent10");
+    std::printf("%-8s %-28s %s\n", "solver", "version", "what it is");
+    for (const std::string& name : climb::solver::optimizer_names()) {
+        const auto opt = climb::solver::make_optimizer(name, *m, 20);
+        std::printf("%-8s %-28s %s\n", name.c_str(), opt->version(), solver_description(name));
+    }
+    std::printf("integrators: discrete (the generated fixed-step scheme), cvodes (SUNDIALS CVODES with sensitivities)\n");
+    return kOk;
+}
+
+int robots_command() {
+    std::printf("%-14s %6s %5s %4s %4s %-15s %s\n", "robot", "links", "tips", "nx", "nu", "dynamics", "source hash");
+    for (int i = 0; climb_models[i]; ++i) {
+        const climb_model& m = *climb_models[i];
+        std::printf("%-14s %6d %5d %4d %4d %-15s %s\n", m.name, m.nlinks, m.ntips, m.nx, m.nu,
+                    m.dynamics == CLIMB_DYNAMICS_KINEMATIC ? (m.x_qh >= 0 ? "kinematic, Qh" : "kinematic")
+                                                          : "actuator lag",
+                    m.source_hash);
+    }
+    return kOk;
+}
+
+std::string parameter_help() {
+    std::string s = "parameters (--set key=value; sweep files' parameters:):\n";
+    for (const ParameterInfo& p : parameters())
+        s += fmt::format("  {:<20} {:<10} {}\n", p.name, p.unit.empty() ? "" : "[" + p.unit + "]", p.help);
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"climb: NMPC climbs of walls by multi-limbed robots (climbmpc " CLIMB_VERSION ")"};
+    app.require_subcommand(1);
+    int exit_code = kOk;
+
+    auto* run = app.add_subcommand("run", "one climb: prints a summary and writes the results folder");
+    std::string wall, robot = "patent10", solver = "rti", integrator = "discrete", out;
+    std::vector<std::string> sets;
+    unsigned seed = 0;
+    bool trace = false, resume = false, force = false;
+    run->add_option("--wall", wall, "wall file")->required();
+    run->add_option("--solver", solver, "optimiser (climb solvers)")->capture_default_str();
+    run->add_option("--robot", robot, "robot (climb robots)")->capture_default_str();
+    run->add_option("--integrator", integrator, "prediction integrator: discrete or cvodes")->capture_default_str();
+    run->add_option("--set", sets, "a parameter, key=value (repeatable; listed below)");
+    run->add_option("--seed", seed, "seed (start_perturbation)")->capture_default_str();
+    run->add_option("--out", out, "results folder")->required();
+    run->add_flag("--trace", trace, "also write trace/<run id>.csv");
+    run->add_flag("--resume", resume, "add to a folder that has results");
+    run->add_flag("--force", force, "start again in a folder that has results (moving them to previous-<time>/)");
+    run->footer(parameter_help());
+    run->callback([&] { exit_code = run_command(wall, robot, solver, integrator, sets, seed, out, trace, resume, force); });
+
+    auto* sweep = app.add_subcommand("sweep", "every run of a sweep file (default: the bundled sweeps/default.yaml)");
+    std::string sweep_file, sweep_out;
+    int jobs = 0;
+    bool sweep_resume = false, sweep_force = false, sweep_trace = false;
+    sweep->add_option("SWEEP", sweep_file, "sweep file (YAML)");
+    sweep->add_option("--out", sweep_out, "results folder")->required();
+    sweep->add_option("-j,--jobs", jobs, "runs in parallel (default: the cores)");
+    sweep->add_flag("--resume", sweep_resume, "skip the runs already in the folder's runs.csv");
+    sweep->add_flag("--force", sweep_force, "start again (moving earlier results to previous-<time>/)");
+    sweep->add_flag("--trace", sweep_trace, "also write trace/<run id>.csv for every run");
+    sweep->callback([&] { exit_code = sweep_command(sweep_file, sweep_out, jobs, sweep_resume, sweep_force, sweep_trace); });
+
+    app.add_subcommand("solvers", "the optimisers, with versions")->callback([&] { exit_code = solvers_command(); });
+    app.add_subcommand("robots", "the generated robots")->callback([&] { exit_code = robots_command(); });
+    climb::walls::add_walls_command(app, &exit_code);
+    app.footer("exit codes: 0 every run done (climbed or not), 2 bad input, 3 some runs errored, 130 interrupted");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? kOk : kBadInput;
+    }
+    return exit_code;
+}

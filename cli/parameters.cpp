@@ -1,0 +1,190 @@
+#include "cli/parameters.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <stdexcept>
+
+namespace climb::cli {
+
+using climb::solver::ClimbOptions;
+using climb::solver::Hessian;
+using climb::solver::OptimizerOptions;
+using climb::solver::Release;
+using climb::solver::WarmStart;
+
+namespace {
+
+double parse_real(const std::string& name, const std::string& v) {
+    const char* s = v.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double d = std::strtod(s, &end);
+    if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d))
+        throw std::invalid_argument("parameter '" + name + "': '" + v + "' is not a finite number");
+    return d;
+}
+
+int parse_int(const std::string& name, const std::string& v) {
+    const double d = parse_real(name, v);
+    if (d != std::floor(d) || std::fabs(d) > 1e9)
+        throw std::invalid_argument("parameter '" + name + "': '" + v + "' is not an integer");
+    return static_cast<int>(d);
+}
+
+void require(bool ok, const std::string& name, const std::string& v, const char* what) {
+    if (!ok) throw std::invalid_argument("parameter '" + name + "': " + v + " " + what);
+}
+
+struct Parameter {
+    ParameterInfo info;
+    std::function<std::string(const RunOptions&)> get;
+    std::function<void(RunOptions&, const std::string& name, const std::string& value)> set;
+};
+
+// A numeric field of RunOptions (`field` maps the options to it) with a lower bound.
+template <class Get>
+Parameter real_param(const char* name, const char* unit, const char* help, Get field, double lower, bool strict) {
+    return {{name, unit, help},
+            [field](const RunOptions& o) { return format_number(field(o)); },
+            [field, lower, strict](RunOptions& o, const std::string& n, const std::string& v) {
+                const double d = parse_real(n, v);
+                require(strict ? d > lower : d >= lower, n, v, strict ? fmt::format("must be > {}", lower).c_str()
+                                                                      : fmt::format("must be >= {}", lower).c_str());
+                field(o) = d;
+            }};
+}
+
+template <class Get>
+Parameter int_param(const char* name, const char* unit, const char* help, Get field, int lower) {
+    return {{name, unit, help}, [field](const RunOptions& o) { return std::to_string(field(o)); },
+            [field, lower](RunOptions& o, const std::string& n, const std::string& v) {
+                const int i = parse_int(n, v);
+                require(i >= lower, n, v, fmt::format("must be >= {}", lower).c_str());
+                field(o) = i;
+            }};
+}
+
+const char* release_name(Release r) { return r == Release::Patent ? "patent" : "arbitrated"; }
+const char* hessian_name(Hessian h) { return h == Hessian::TipSpace ? "tip_space" : "exact"; }
+
+const std::vector<Parameter>& table() {
+#define F(expr) [](auto& o) -> auto& { return expr; }
+    static const std::vector<Parameter> t = {
+        real_param("dt_ctrl", "s", "control update period", F(o.climb.dt_ctrl), 0.0, true),
+        real_param("time_limit", "s", "a run that has not reached the goal by then fails", F(o.climb.time_limit), 0.0, true),
+        real_param("goal_height", "m", "waist height that completes the climb (default: the wall's)", F(o.climb.goal_height), 0.0, true),
+        real_param("v_ref", "m/s", "reference climbing speed of the speed-lag weights", F(o.climb.v_ref), 0.0, false),
+        int_param("stages", "", "shooting stages over the horizon", F(o.climb.stages), 1),
+        real_param("horizon", "s", "prediction horizon T", F(o.climb.horizon), 0.0, true),
+        real_param("sigma", "1/m^2", "width of the holds' potential wells (default: the wall's, else 100)", F(o.climb.sigma), 0.0, true),
+        real_param("u_bound", "rad/s, m/s", "input bound |u_i|", F(o.climb.u_bound), 0.0, true),
+        real_param("Sm", "", "weight of the hands' potential field", F(o.climb.Sm), 0.0, false),
+        real_param("Smf", "", "weight of the feet's potential field", F(o.climb.Smf), 0.0, false),
+        real_param("Sh", "", "weight of the speed-lag terms", F(o.climb.Sh), 0.0, false),
+        real_param("Su", "", "weight of the inputs", F(o.climb.Su), 0.0, false),
+        {{"release", "", "release rule: arbitrated (spec section 8, default) or patent (the rule as written)"},
+         [](const RunOptions& o) { return std::string(release_name(o.climb.release)); },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             if (v == "patent") o.climb.release = Release::Patent;
+             else if (v == "arbitrated") o.climb.release = Release::Arbitrated;
+             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not patent or arbitrated");
+         }},
+        real_param("holding_weight", "", "arbitration: Sm, Smf factor of the limbs that hold", F(o.climb.holding_weight), 0.0, false),
+        real_param("qh_max", "", "arbitration: clamp of every Qh (<= 0: none)", F(o.climb.qh_max), -1e300, false),
+        real_param("qh_leak", "1/s", "arbitration: leak of Qh", F(o.climb.qh_leak), 0.0, false),
+        real_param("regrasp_timeout", "s", "arbitration: time in flight before settling for a near hold", F(o.climb.regrasp_timeout), 0.0, true),
+        real_param("reach_fraction", "", "arbitration: holds offered within this fraction of a limb's length", F(o.climb.reach_fraction), 0.0, true),
+        real_param("r_grasp", "m", "a tip this close to a hold holds it", F(o.climb.metrics.r_grasp), 0.0, true),
+        real_param("t_grasp_min", "s", "shortest holding interval that counts as a grasp", F(o.climb.metrics.t_grasp_min), 0.0, false),
+        real_param("plant_tau", "s", "actuator lag of the plant, unknown to the controller (0: none)", F(o.climb.plant_tau), 0.0, false),
+        real_param("start_perturbation", "rad", "uniform noise on the start pose's joint angles, drawn from the seed", F(o.climb.start_perturbation), 0.0, false),
+        {{"hessian", "", "rti/sqp QP Hessian: tip_space (default) or exact"},
+         [](const RunOptions& o) { return std::string(hessian_name(o.climb.hessian)); },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             if (v == "tip_space") o.climb.hessian = Hessian::TipSpace;
+             else if (v == "exact") o.climb.hessian = Hessian::Exact;
+             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not tip_space or exact");
+         }},
+        {{"warm_start", "", "keep, shift or fractional (default: the solver's)"},
+         [](const RunOptions& o) { return std::string(climb::solver::to_string(o.solver.warm_start)); },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             if (v == "keep") o.solver.warm_start = WarmStart::Keep;
+             else if (v == "shift") o.solver.warm_start = WarmStart::Shift;
+             else if (v == "fractional") o.solver.warm_start = WarmStart::Fractional;
+             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not keep, shift or fractional");
+         }},
+        int_param("max_iterations", "", "iterations (nlopt: evaluations) per update, at most (default: the solver's)", F(o.solver.max_iterations), 1),
+        real_param("kkt_tolerance", "", "converged below this (default: the solver's)", F(o.solver.kkt_tolerance), 0.0, true),
+        {{"nlopt_algorithm", "", "nlopt: slsqp (default), lbfgs or mma"},
+         [](const RunOptions& o) { return o.solver.nlopt_algorithm; },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             if (v != "slsqp" && v != "lbfgs" && v != "mma")
+                 throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not slsqp, lbfgs or mma");
+             o.solver.nlopt_algorithm = v;
+         }},
+        real_param("nlopt_max_seconds", "s", "nlopt: time budget per update (0: none; makes runs depend on the machine)", F(o.solver.nlopt_max_seconds), 0.0, false),
+        int_param("cgmres_kmax", "", "cgmres: GMRES iterations per update", F(o.solver.cgmres_kmax), 1),
+        real_param("cgmres_zeta", "1/s", "cgmres: continuation gain (0: 0.5 / dt_ctrl)", F(o.solver.cgmres_zeta), 0.0, false),
+    };
+#undef F
+    return t;
+}
+
+}  // namespace
+
+std::string format_number(double v) { return fmt::format("{}", v); }
+
+const std::vector<ParameterInfo>& parameters() {
+    static const std::vector<ParameterInfo> infos = [] {
+        std::vector<ParameterInfo> v;
+        for (const Parameter& p : table()) v.push_back(p.info);
+        return v;
+    }();
+    return infos;
+}
+
+bool is_parameter(const std::string& name) {
+    for (const Parameter& p : table())
+        if (p.info.name == name) return true;
+    return false;
+}
+
+RunOptions make_run_options(const std::string& solver, double wall_goal_height, const double* wall_sigma,
+                            const std::map<std::string, std::string>& values) {
+    RunOptions o;
+    o.climb.optimizer = solver;
+    o.solver = climb::solver::default_options(solver);  // throws for an unknown solver
+    o.climb.goal_height = wall_goal_height;
+    if (wall_sigma) o.climb.sigma = *wall_sigma;
+    for (const auto& [name, value] : values) {
+        const Parameter* p = nullptr;
+        for (const Parameter& q : table())
+            if (q.info.name == name) p = &q;
+        if (!p) throw std::invalid_argument("unknown parameter '" + name + "' (climb run --help lists them)");
+        p->set(o, name, value);
+    }
+    // The horizon's stages must be longer than nothing the integrators can take.
+    if (o.climb.horizon / o.climb.stages < 1e-4)
+        throw std::invalid_argument("parameters 'horizon' / 'stages': stages shorter than 0.1 ms");
+    o.climb.optimizer_options = o.solver;
+    return o;
+}
+
+std::vector<std::string> parameter_values(const RunOptions& o) {
+    std::vector<std::string> v;
+    for (const Parameter& p : table()) v.push_back(p.get(o));
+    return v;
+}
+
+std::pair<std::string, std::string> split_assignment(const std::string& text) {
+    const std::size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw std::invalid_argument("'" + text + "' is not key=value");
+    return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+}  // namespace climb::cli

@@ -1,0 +1,260 @@
+#include "cli/results.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "cli/csv.h"
+#include "climbmpc/model.h"
+
+namespace climb::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) { return std::isfinite(v) ? format_number(v) : std::string(); }
+
+std::string join(const std::vector<int>& v, char sep) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? std::string(1, sep) : std::string()) + std::to_string(v[i]);
+    return s;
+}
+
+// One line of text never holds a line break: messages are flattened.
+std::string one_line(std::string s) {
+    for (char& c : s)
+        if (c == '\n' || c == '\r') c = ' ';
+    return s;
+}
+
+void write_all(int fd, const std::string& text, const std::string& path) {
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) throw std::runtime_error(path + ": write failed: " + std::strerror(errno));
+        done += static_cast<std::size_t>(n);
+    }
+}
+
+int open_append(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) throw ResultsError(path + ": cannot open for writing: " + std::strerror(errno));
+    return fd;
+}
+
+std::string stamp() {
+    return fmt::format("{:%Y%m%dT%H%M%S}", fmt::gmtime(std::chrono::system_clock::to_time_t(std::chrono::system_clock::now())));
+}
+
+// A cut-short last line (a run killed in the middle of a write) is moved to a side
+// file and cut from `path`, which then ends in whole lines.
+void cut_partial_line(const std::string& path, const CsvFile& f, std::vector<std::string>& notes) {
+    if (f.ends_in_newline) return;
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(f.complete_bytes));
+    std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string side = path + ".partial-" + stamp();
+    write_file_atomically(side, tail);
+    fs::resize_file(path, f.complete_bytes);
+    notes.push_back(fmt::format("{}: its last line was cut short; moved to {}", path, side));
+}
+
+const std::vector<std::string> kResultFiles = {"runs.csv", "grasps.csv", "meta.json", "solve_times", "trace"};
+
+}  // namespace
+
+std::vector<std::string> runs_columns() {
+    std::vector<std::string> c = {"run_id", "wall", "wall_file", "wall_hash", "robot", "solver", "solver_version", "integrator"};
+    for (const ParameterInfo& p : parameters()) c.push_back(p.name);
+    for (const char* name : {"seed", "repeat", "climbed", "climb_time_s", "best_height_m", "n_grasps", "limbs",
+                             "hold_sequences", "support_min", "support_ge2_frac", "support_ge3_frac", "downward_regrasps",
+                             "max_limbs_in_flight", "updates", "solver_failures", "first_failure", "iterations_mean",
+                             "final_cost", "solve_ms_mean", "solve_ms_median", "solve_ms_p95", "solve_ms_max", "rt_factor",
+                             "run_s", "status", "error"})
+        c.push_back(name);
+    return c;
+}
+
+const std::set<std::string>& timing_columns() {
+    static const std::set<std::string> t = {"solve_ms_mean", "solve_ms_median", "solve_ms_p95", "solve_ms_max",
+                                            "rt_factor", "run_s"};
+    return t;
+}
+
+const std::vector<std::string>& grasps_columns() {
+    static const std::vector<std::string> c = {"run_id", "limb", "limb_name", "hold_id", "start_s", "end_s"};
+    return c;
+}
+
+std::vector<std::string> runs_row(const RunRecord& r) {
+    const RunSpec& s = r.spec;
+    const auto& m = r.result.metrics;
+    const auto& t = r.result.solve_time;
+    const bool error = r.status == "error";
+    std::vector<std::string> row = {s.run_id, s.wall ? s.wall->name : "", s.wall_file, s.wall_hash, s.robot, s.solver,
+                                    r.solver_version, s.integrator};
+    row.insert(row.end(), r.parameter_values.begin(), r.parameter_values.end());
+    std::string limbs, sequences;
+    for (std::size_t k = 0; k < r.limb_names.size(); ++k) limbs += (k ? ";" : "") + r.limb_names[k];
+    for (std::size_t k = 0; k < m.hold_sequence.size(); ++k) sequences += (k ? ";" : "") + join(m.hold_sequence[k], ' ');
+    const bool ran = r.result.updates > 0;
+    const std::vector<std::string> rest = {
+        std::to_string(s.seed), std::to_string(s.repeat), m.climbed ? "true" : "false",
+        m.climbed ? num(m.climb_time) : "", ran ? num(m.best_height) : "", ran ? std::to_string(m.grasps.size()) : "",
+        limbs, sequences, ran ? std::to_string(m.support_min) : "", ran ? num(m.share_support_ge2) : "",
+        ran ? num(m.share_support_ge3) : "", ran ? std::to_string(m.downward_regrasps) : "",
+        ran ? std::to_string(m.max_limbs_in_flight) : "", std::to_string(r.result.updates),
+        std::to_string(r.result.solver_failures), r.first_failure, ran ? num(r.result.mean_iterations) : "",
+        ran ? num(r.result.final_cost) : "", num(t.mean), num(t.median), num(t.p95), num(t.max), num(t.realtime_factor),
+        num(r.run_seconds), r.status, error ? one_line(r.error) : ""};
+    row.insert(row.end(), rest.begin(), rest.end());
+    return row;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        out << text;
+        out.flush();
+        if (!out) throw std::runtime_error(tmp + ": cannot write");
+    }
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) throw std::runtime_error(path + ": cannot replace: " + ec.message());
+}
+
+ResultsFolder::ResultsFolder(const std::string& dir, Mode mode) : dir_(dir) {
+    std::error_code ec;
+    fs::create_directories(dir_, ec);
+    if (ec || !fs::is_directory(dir_)) throw ResultsError(dir_ + ": cannot create the results folder: " + ec.message());
+    const std::string runs = dir_ + "/runs.csv", grasps = dir_ + "/grasps.csv";
+    bool has_results = false;
+    for (const std::string& f : kResultFiles) has_results |= fs::exists(dir_ + "/" + f);
+
+    if (has_results && mode == Mode::New)
+        throw ResultsError(dir_ + " already holds results (runs.csv); --resume continues that sweep, --force starts "
+                                  "again (moving the old results into " + dir_ + "/previous-<time>/)");
+    if (has_results && mode == Mode::Force) {
+        const std::string prev = dir_ + "/previous-" + stamp();
+        fs::create_directories(prev);
+        for (const std::string& f : kResultFiles)
+            if (fs::exists(dir_ + "/" + f)) fs::rename(dir_ + "/" + f, prev + "/" + f);
+        notes_.push_back("earlier results moved to " + prev);
+    }
+    if (mode == Mode::Resume && fs::exists(runs)) {
+        const CsvFile f = read_csv(runs);
+        if (!f.rows.empty() && f.rows[0] != runs_columns())
+            throw ResultsError(runs + ": its columns are not this version's (written by another climbmpc?); resume "
+                                      "into a new folder");
+        cut_partial_line(runs, f, notes_);
+        for (std::size_t i = 1; i < f.rows.size(); ++i)
+            if (!f.rows[i].empty()) done_.insert(f.rows[i][0]);
+        if (fs::exists(grasps)) {
+            const CsvFile g = read_csv(grasps);
+            cut_partial_line(grasps, g, notes_);
+            // Grasps of a run whose runs.csv row never made it: that run is run again.
+            std::string kept;
+            std::size_t dropped = 0;
+            for (std::size_t i = 0; i < g.rows.size(); ++i) {
+                if (i > 0 && (g.rows[i].empty() || !done_.count(g.rows[i][0]))) {
+                    ++dropped;
+                    continue;
+                }
+                kept += csv_line(g.rows[i]);
+            }
+            if (dropped) {
+                write_file_atomically(grasps, kept);
+                notes_.push_back(fmt::format("{}: {} grasp rows of unfinished runs dropped", grasps, dropped));
+            }
+        }
+    }
+    fs::create_directories(dir_ + "/solve_times");
+    const bool runs_new = !fs::exists(runs) || fs::file_size(runs) == 0;
+    const bool grasps_new = !fs::exists(grasps) || fs::file_size(grasps) == 0;
+    runs_fd_ = open_append(runs);
+    grasps_fd_ = open_append(grasps);
+    if (runs_new) write_all(runs_fd_, csv_line(runs_columns()), runs);
+    if (grasps_new) write_all(grasps_fd_, csv_line(grasps_columns()), grasps);
+}
+
+ResultsFolder::~ResultsFolder() {
+    if (runs_fd_ >= 0) ::close(runs_fd_);
+    if (grasps_fd_ >= 0) ::close(grasps_fd_);
+}
+
+void ResultsFolder::write(const RunRecord& r) {
+    const std::string& id = r.spec.run_id;
+    // Per-update solve times (climb compare's Mann-Whitney test reads them).
+    {
+        std::string text = "update,solve_ms\n";
+        for (std::size_t i = 0; i < r.result.solve_seconds.size(); ++i)
+            text += fmt::format("{},{}\n", i, r.result.solve_seconds[i] * 1e3);
+        write_file_atomically(dir_ + "/solve_times/" + id + ".csv", text);
+    }
+    if (r.spec.trace && !r.result.trace.empty()) {
+        const climb_model* m = climb_model_find(r.spec.robot.c_str());
+        const auto& first = r.result.trace.front();
+        const int nx = static_cast<int>(first.x.size()), nu = static_cast<int>(first.u.size());
+        const int nt = static_cast<int>(first.tips.size() / 2), nq = static_cast<int>(first.qh.size());
+        const int npoints = m ? m->nlinks + 1 : 0;
+        CsvRow head = {"t_s"};
+        for (int i = 0; i < nx; ++i) head.push_back(fmt::format("x{}", i));
+        for (int i = 0; i < nu; ++i) head.push_back(fmt::format("u{}", i));
+        for (int k = 0; k < nt; ++k) head.push_back(fmt::format("tip{}_x", k)), head.push_back(fmt::format("tip{}_y", k));
+        for (int k = 0; k < nq; ++k) head.push_back(fmt::format("qh{}", k));
+        for (const char* c : {"flying", "cost", "kkt", "iterations", "qp_iterations", "line_search_cuts", "solve_ms", "status"})
+            head.push_back(c);
+        // The robot's joints (waist, then each link's end): what a picture draws.
+        for (int j = 0; j < npoints; ++j) head.push_back(fmt::format("joint{}_x", j)), head.push_back(fmt::format("joint{}_y", j));
+        std::string text = csv_line(head);
+        std::vector<double> points(2 * npoints);
+        for (const auto& row : r.result.trace) {
+            CsvRow c = {num(row.t)};
+            for (double v : row.x) c.push_back(num(v));
+            for (double v : row.u) c.push_back(num(v));
+            for (double v : row.tips) c.push_back(num(v));
+            for (double v : row.qh) c.push_back(num(v));
+            c.push_back(std::to_string(row.flying));
+            c.push_back(num(row.cost));
+            c.push_back(num(row.kkt));
+            c.push_back(std::to_string(row.iterations));
+            c.push_back(std::to_string(row.qp_iterations));
+            c.push_back(std::to_string(row.line_search_cuts));
+            c.push_back(num(row.solve_seconds * 1e3));
+            c.push_back(row.status ? row.status : "");
+            if (m) {
+                m->link_points(row.x.data(), points.data());
+                for (double v : points) c.push_back(num(v));
+            }
+            text += csv_line(c);
+        }
+        fs::create_directories(dir_ + "/trace");
+        write_file_atomically(dir_ + "/trace/" + id + ".csv", text);
+    }
+    std::string grasps;
+    const auto& g = r.result.metrics.grasps;
+    for (const auto& x : g)
+        grasps += csv_line({id, std::to_string(x.limb),
+                            x.limb >= 0 && x.limb < static_cast<int>(r.limb_names.size()) ? r.limb_names[x.limb] : "",
+                            std::to_string(x.hold), num(x.start), num(x.end)});
+    if (!grasps.empty()) write_all(grasps_fd_, grasps, dir_ + "/grasps.csv");
+    // Last: the row that says the run is done.
+    write_all(runs_fd_, csv_line(runs_row(r)), dir_ + "/runs.csv");
+    done_.insert(id);
+}
+
+void ResultsFolder::write_meta(const std::string& json_text) { write_file_atomically(dir_ + "/meta.json", json_text); }
+
+}  // namespace climb::cli

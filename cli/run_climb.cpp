@@ -1,0 +1,79 @@
+#include "cli/run_climb.h"
+
+#include <chrono>
+#include <exception>
+#include <stdexcept>
+
+#include "climbmpc/model.h"
+
+namespace climb::cli {
+
+using namespace climb::solver;
+
+std::vector<WallHold> solver_wall(const climb::walls::Wall& wall) {
+    std::vector<WallHold> holds;
+    holds.reserve(wall.holds.size());
+    for (const climb::walls::Hold& h : wall.holds) holds.push_back({h.id, h.x, h.y, h.stability, h.limb_mask});
+    return holds;
+}
+
+namespace {
+
+// The wall's start holds (limb -> hold id) as indices, one per limb; limbs the wall
+// leaves out start on the hold nearest to them (the closed loop's rule): then all
+// are left to the closed loop.
+std::vector<int> start_holds(const climb::walls::Wall& wall, const climb_model& m) {
+    if (wall.start.empty()) return {};
+    std::vector<int> start(m.ntips, -1);
+    for (const auto& [limb, id] : wall.start) {
+        if (limb < 0 || limb >= m.ntips)
+            throw std::invalid_argument("wall '" + wall.name + "': start names limb " + std::to_string(limb) + ", robot " +
+                                        m.name + " has " + std::to_string(m.ntips));
+        for (std::size_t i = 0; i < wall.holds.size(); ++i)
+            if (wall.holds[i].id == id) start[limb] = static_cast<int>(i);
+    }
+    for (int s : start)
+        if (s < 0) return {};  // partial: the closed loop's nearest holds for every limb
+    return start;
+}
+
+}  // namespace
+
+RunRecord run_climb(const RunSpec& spec) {
+    const auto begin = std::chrono::steady_clock::now();
+    RunRecord rec;
+    rec.spec = spec;
+    rec.parameter_values.assign(parameters().size(), "");
+    try {
+        const climb_model* m = climb_model_find(spec.robot.c_str());
+        if (!m) throw std::invalid_argument("unknown robot '" + spec.robot + "'");
+        for (int k = 0; k < m->ntips; ++k) rec.limb_names.push_back(m->tip_names[k]);
+        const climb::walls::Wall& wall = *spec.wall;
+        const double* sigma = wall.sigma ? &*wall.sigma : nullptr;
+        RunOptions o = make_run_options(spec.solver, wall.goal_height, sigma, spec.parameters);
+        rec.parameter_values = parameter_values(o);
+        if (spec.integrator == "discrete") o.climb.integrator = Integrator::Discrete;
+        else if (spec.integrator == "cvodes") o.climb.integrator = Integrator::Cvodes;
+        else throw std::invalid_argument("unknown integrator '" + spec.integrator + "' (discrete or cvodes)");
+        o.climb.seed = spec.seed;
+        o.climb.record_trace = spec.trace;
+        o.climb.start_holds = start_holds(wall, *m);
+        rec.result = climb::solver::climb(*m, solver_wall(wall), o.climb);
+        rec.solver_version = rec.result.solver_version;
+        const std::string& s = rec.result.status;
+        if (s.rfind("plant_failed", 0) == 0) {
+            rec.status = "error";
+            rec.error = s;
+        } else {
+            rec.status = rec.result.metrics.climbed ? "climbed" : "not_climbed";
+            if (s != "climbed" && s != "time_limit") rec.first_failure = s;
+        }
+    } catch (const std::exception& e) {
+        rec.status = "error";
+        rec.error = e.what();
+    }
+    rec.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    return rec;
+}
+
+}  // namespace climb::cli

@@ -1,0 +1,32 @@
+// Runs one RunSpec through the solver core's closed loop and keeps what the
+// results folder needs. Never throws: a run that cannot be set up or fails
+// midway is a record with status "error" and its message.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cli/parameters.h"
+#include "cli/run_spec.h"
+#include "solver/closed_loop.h"
+
+namespace climb::cli {
+
+struct RunRecord {
+    RunSpec spec;
+    std::vector<std::string> parameter_values;  // every parameter, parameters() order ("" if unknown)
+    climb::solver::ClimbResult result;
+    std::vector<std::string> limb_names;
+    std::string solver_version;
+    std::string status;  // "climbed", "not_climbed" (time limit or plant stopped short) or "error"
+    std::string error;   // why, for "error"
+    std::string first_failure;  // the first failed update's status (the loop kept the last plan), if any
+    double run_seconds = 0.0;  // wall-clock time of the whole run
+};
+
+RunRecord run_climb(const RunSpec& spec);
+
+// The solver core's walls (indices in the wall's hold order) and start holds.
+std::vector<climb::solver::WallHold> solver_wall(const climb::walls::Wall& wall);
+
+}  // namespace climb::cli
