@@ -352,9 +352,10 @@ private:
             const auto id_of = [&](const HoldRead& r) {
                 return r.has_id ? "hold " + std::to_string(r.hold.id) : r.entry.field;
             };
+            char apart[32];
+            std::snprintf(apart, sizeof apart, "%.3g", 1e3 * std::hypot(q.x - p.x, q.y - p.y));
             report(read[j].entry, id_of(read[j]) + " is at the same spot as " + id_of(read[i]) + " (" +
-                                      read[i].entry.field + "): " + format_number(std::hypot(q.x - p.x, q.y - p.y)) +
-                                      " m apart, closer than 1 mm");
+                                      read[i].entry.field + "): " + apart + " mm apart, closer than 1 mm");
         }
     }
 
@@ -454,7 +455,13 @@ Wall parse_wall(const std::string& yaml_text, const std::string& path_for_messag
         if (!docs[i].IsNull()) checker.report(docs[i].Mark().line + 1, "<yaml>", "more than one YAML document");
     }
     Wall wall = checker.check(docs.front());
-    if (!checker.issues().empty()) throw WallError(checker.issues());
+    if (!checker.issues().empty()) {
+        // In file order, as a reader fixes them (cross-checks are found after the fields).
+        std::vector<WallIssue> issues = checker.issues();
+        std::stable_sort(issues.begin(), issues.end(),
+                         [](const WallIssue& a, const WallIssue& b) { return a.line < b.line; });
+        throw WallError(std::move(issues));
+    }
     return wall;
 }
 

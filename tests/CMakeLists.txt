@@ -39,3 +39,9 @@ if(NOT CLIMB_SANITIZE)
   target_link_libraries(climb_alloc_tests PRIVATE climb_models climb_solver GTest::gtest GTest::gtest_main)
   gtest_discover_tests(climb_alloc_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# Wall files, wall families and `climb walls`.
+add_executable(climb_wall_tests test_wall_file.cpp test_wall_families.cpp)
+target_compile_definitions(climb_wall_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(climb_wall_tests PRIVATE climb_walls GTest::gtest GTest::gtest_main)
+gtest_discover_tests(climb_wall_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,1 @@
+# broken: nothing but this comment

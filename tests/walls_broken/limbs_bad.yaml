@@ -1,0 +1,7 @@
+# broken: a limb index beyond the mask
+name: bad_limbs
+width: 1.6
+height: 4.2
+goal_height: 3.0
+holds:
+  - {id: 0, x: 0.0, y: 0.0, stability: 0.8, limbs: [0, 32]}

@@ -1,0 +1,8 @@
+# broken: a key that is nothing like a known one
+name: colour
+width: 1.6
+height: 4.2
+goal_height: 3.0
+colour: red
+holds:
+  - {id: 0, x: 0.0, y: 0.0, stability: 0.8}

@@ -1,0 +1,8 @@
+# broken: a misspelt key in a hold (so stability is also missing)
+name: typo
+width: 1.6
+height: 4.2
+goal_height: 3.0
+holds:
+  - {id: 0, x: 0.0, y: 0.0, stability: 0.8}
+  - {id: 1, x: 0.3, y: 0.0, stabilty: 0.8}

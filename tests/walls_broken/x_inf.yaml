@@ -1,0 +1,8 @@
+# broken: a hold at infinity
+name: far_hold
+width: 1.6
+height: 4.2
+goal_height: 3.0
+holds:
+  - {id: 0, x: 0.0, y: 0.0, stability: 0.8}
+  - {id: 1, x: .inf, y: 0.3, stability: 0.8}
