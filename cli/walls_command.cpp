@@ -93,6 +93,18 @@ int run_validate(const std::vector<std::string>& files) {
     return bad ? kBadInput : kOk;
 }
 
+// As a POSIX shell reads it back: plain words bare, anything else in single quotes.
+std::string shell_quoted(const std::string& s) {
+    const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+               c == '-' || c == '.' || c == '/';
+    });
+    if (plain) return s;
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
 struct GenerateArgs {
     std::string family;
     std::uint64_t seed = 0;
@@ -128,7 +140,8 @@ int run_generate(GenerateArgs& a) {
         wall = generate_wall(a.family, a.params, a.seed);
         if (!a.name.empty()) wall.name = a.name;
         if (!a.description.empty()) wall.description = a.description;
-        if (!a.name.empty()) command += " --name " + a.name;
+        if (!a.name.empty()) command += " --name " + shell_quoted(a.name);
+        if (!a.description.empty()) command += " --description " + shell_quoted(a.description);
         YAML::Node generator = YAML::Load(wall.generator);
         generator["command"] = command;
         YAML::Emitter flow;

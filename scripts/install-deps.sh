@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev           # off-screen OpenGL for climb images
   libpng-dev               # PNG output
   libyaml-cpp-dev          # robot, wall and sweep files
+  libxxhash-dev            # XXH3-64 content hashes of walls (climb walls list/validate)
   libcli11-dev             # command lines
   libfmt-dev               # formatting
   nlohmann-json3-dev       # meta.json

@@ -8,7 +8,7 @@ generator:
   family: crux
   seed: 3
   params: {width: 1.6, height: 4.2, goal: 3, s_min: 0.6, s_max: 0.8, columns: 5, rows: 14, dx: 0.3, dy: 0.3, band_low: 1.6, band_high: 2, crux_x: 0.15, crux_stability: 0.95}
-  command: climb walls generate crux --seed 3 --s_min 0.6 --s_max 0.8 --name crux
+  command: "climb walls generate crux --seed 3 --s_min 0.6 --s_max 0.8 --name crux --description 'Crux: spec section 6'\\''s grid (s in [0.6, 0.8]) without its row y = 1.8; inside the band 1.6 < y < 2.0 there is exactly one hold, a good one (s = 0.95) at x = 0.15: every limb either uses it or reaches 0.6 m'"
 holds:
   - {id: 0,  x: -0.6, y: 0,   stability: 0.712}
   - {id: 1,  x: -0.3, y: 0,   stability: 0.639}

@@ -1,6 +1,6 @@
 # climbmpc wall file (format: walls/README.md)
 name: dense
-description: "Dense: Poisson-disc holds at least 0.12 m apart (several within a grasp radius's reach of every tip), s in [0.5, 1]: many near-equal wells to choose among"
+description: "Dense: Poisson-disc holds at least 0.12 m apart (several within reach of every tip), s in [0.5, 1]: many near-equal wells to choose among"
 width: 1.6
 height: 4.2
 goal_height: 3
@@ -8,7 +8,7 @@ generator:
   family: poisson
   seed: 11
   params: {width: 1.6, height: 4.2, goal: 3, s_min: 0.5, s_max: 1, min_distance: 0.12, attempts: 30, margin: 0.1}
-  command: climb walls generate poisson --seed 11 --s_min 0.5 --s_max 1 --min_distance 0.12 --name dense
+  command: "climb walls generate poisson --seed 11 --s_min 0.5 --s_max 1 --min_distance 0.12 --name dense --description 'Dense: Poisson-disc holds at least 0.12 m apart (several within reach of every tip), s in [0.5, 1]: many near-equal wells to choose among'"
 holds:
   - {id: 0,   x: 0.6466,  y: 0.0095, stability: 0.993}
   - {id: 1,   x: -0.2842, y: 0.0137, stability: 0.963}

@@ -8,7 +8,7 @@ generator:
   family: grid
   seed: 0
   params: {width: 1.6, height: 4.2, goal: 3, s_min: 0.8, s_max: 0.8, columns: 5, rows: 14, dx: 0.3, dy: 0.3}
-  command: climb walls generate grid --seed 0 --s_min 0.8 --s_max 0.8 --name grid
+  command: "climb walls generate grid --seed 0 --s_min 0.8 --s_max 0.8 --name grid --description 'Spec section 6'\\''s reference grid: 5 columns x in {-0.6, -0.3, 0, 0.3, 0.6}, 14 rows y = 0, 0.3, ..., 3.9, all s = 0.8, id = 5 row + column, goal 3 m'"
 holds:
   - {id: 0,  x: -0.6, y: 0,   stability: 0.8}
   - {id: 1,  x: -0.3, y: 0,   stability: 0.8}

@@ -8,7 +8,7 @@ generator:
   family: ladder
   seed: 5
   params: {width: 1.6, height: 4.2, goal: 3, s_min: 0.7, s_max: 0.9, rail_gap: 0.6, spacing: 0.25, stagger: 0, margin: 0.1}
-  command: climb walls generate ladder --seed 5 --s_min 0.7 --s_max 0.9 --rail_gap 0.6 --spacing 0.25 --name ladder
+  command: "climb walls generate ladder --seed 5 --s_min 0.7 --s_max 0.9 --rail_gap 0.6 --spacing 0.25 --name ladder --description 'Ladder: two rails at x = -0.3 and 0.3, a hold every 0.25 m on each at the same heights, s in [0.7, 0.9]: holds only on two lines, hands and feet share them'"
 holds:
   - {id: 0,  x: -0.3, y: 0,    stability: 0.835}
   - {id: 1,  x: 0.3,  y: 0,    stability: 0.789}

@@ -8,7 +8,7 @@ generator:
   family: poisson
   seed: 1
   params: {width: 1.6, height: 4.2, goal: 3, s_min: 0.5, s_max: 1, min_distance: 0.3, attempts: 30, margin: 0.1}
-  command: climb walls generate poisson --seed 1 --s_min 0.5 --s_max 1 --min_distance 0.3 --name poisson
+  command: "climb walls generate poisson --seed 1 --s_min 0.5 --s_max 1 --min_distance 0.3 --name poisson --description 'Poisson disc: holds at least 0.3 m apart (Bridson), evenly spread but irregular, s in [0.5, 1]'"
 holds:
   - {id: 0,  x: 0.6393,  y: 0.0504, stability: 0.822}
   - {id: 1,  x: 0.1639,  y: 0.1301, stability: 0.852}

@@ -8,7 +8,7 @@ generator:
   family: grid
   seed: 0
   params: {width: 1.6, height: 4.2, goal: 3, s_min: 0.8, s_max: 0.8, columns: 4, rows: 9, dx: 0.5, dy: 0.45}
-  command: climb walls generate grid --seed 0 --s_min 0.8 --s_max 0.8 --columns 4 --rows 9 --dx 0.5 --dy 0.45 --name sparse
+  command: "climb walls generate grid --seed 0 --s_min 0.8 --s_max 0.8 --columns 4 --rows 9 --dx 0.5 --dy 0.45 --name sparse --description 'Sparse but climbable: a grid 0.5 m across (x = -0.75, -0.25, 0.25, 0.75) and 0.45 m up (y = 0..3.6), s = 0.8: every move is a long reach'"
 holds:
   - {id: 0,  x: -0.75, y: 0,    stability: 0.8}
   - {id: 1,  x: -0.25, y: 0,    stability: 0.8}

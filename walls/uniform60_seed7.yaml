@@ -8,7 +8,7 @@ generator:
   family: uniform
   seed: 7
   params: {width: 1.6, height: 4.2, goal: 3, s_min: 0.3, s_max: 1, count: 60, margin: 0.1}
-  command: climb walls generate uniform --seed 7 --s_min 0.3 --s_max 1 --count 60 --name uniform60_seed7
+  command: "climb walls generate uniform --seed 7 --s_min 0.3 --s_max 1 --count 60 --name uniform60_seed7 --description 'Uniform: 60 holds uniform in x in [-0.7, 0.7], y in [0, 4.1], s in [0.3, 1], seed 7: a random60-like wall from another seed (clusters and holes)'"
 holds:
   - {id: 0,  x: -0.064,  y: 0.0113, stability: 0.385}
   - {id: 1,  x: 1e-04,   y: 0.073,  stability: 0.49}
