@@ -101,7 +101,7 @@ INSTANTIATE_TEST_SUITE_P(EachCase, BrokenWall, ::testing::ValuesIn(kBrokenCases)
 
 TEST(WallFile, EveryBrokenFileHasATest) {
     // A new file in tests/walls_broken/ without a case above would test nothing.
-    std::set<std::string> tested = {"many_errors.yaml", "unknown_hold_key.yaml"};
+    std::set<std::string> tested = {"many_errors.yaml", "unknown_hold_key.yaml", "duplicate_key.yaml"};
     for (const BrokenCase& c : kBrokenCases) tested.insert(c.file);
     for (const auto& e : fs::directory_iterator(kBroken)) {
         EXPECT_TRUE(tested.count(e.path().filename().string())) << e.path() << " has no test";
@@ -117,6 +117,16 @@ TEST(WallFile, AMisspeltHoldKeyIsNamedAndTheMissingKeyToo) {
     EXPECT_EQ(issues[1].line, 8);
     EXPECT_EQ(issues[1].field, "holds[1].stability");
     EXPECT_EQ(issues[1].message, "missing required key");
+}
+
+TEST(WallFile, AKeyGivenTwiceIsRefusedAtEveryLevel) {
+    const auto issues = issues_of(kBroken + "duplicate_key.yaml");
+    ASSERT_EQ(issues.size(), 2u);
+    EXPECT_EQ(issues[0].line, 5);
+    EXPECT_EQ(issues[0].field, "width");
+    EXPECT_EQ(issues[0].message, "key 'width' given twice");
+    EXPECT_EQ(issues[1].line, 8);
+    EXPECT_EQ(issues[1].field, "holds[0].x");
 }
 
 TEST(WallFile, EveryErrorOfAFileIsReportedInLineOrder) {
