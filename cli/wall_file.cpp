@@ -539,10 +539,12 @@ std::string wall_hash(const Wall& wall) {
     for (const auto& [limb, id] : wall.start) text += " " + std::to_string(limb) + ":" + std::to_string(id);
     text += "\n";
     char mask[16];
+    // + 0.0: -0 and 0 are one position (and compare equal), so one text.
+    const auto number = [](double v) { return format_number(v + 0.0); };
     for (const Hold& h : wall.holds) {
         std::snprintf(mask, sizeof mask, "%08x", h.limb_mask);
-        text += "hold " + std::to_string(h.id) + " " + format_number(h.x) + " " + format_number(h.y) + " " +
-                format_number(h.stability) + " " + mask + "\n";
+        text += "hold " + std::to_string(h.id) + " " + number(h.x) + " " + number(h.y) + " " + number(h.stability) +
+                " " + mask + "\n";
     }
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(XXH3_64bits(text.data(), text.size())));

@@ -235,6 +235,10 @@ TEST(WallHash, IgnoresLayoutCommentsAndProvenance) {
         return w;
     }();
     EXPECT_EQ(wall_hash(renamed), hash);
+    // -0 and 0 compare equal, so they are one wall.
+    std::string negative_zero = base;
+    negative_zero.replace(negative_zero.find("x: 0.0"), 6, "x: -0.0");
+    EXPECT_EQ(wall_hash(parse_wall(negative_zero, "c.yaml")), hash);
 }
 
 TEST(WallHash, ChangesWithEveryContentChange) {
