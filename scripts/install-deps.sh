@@ -12,11 +12,10 @@ packages=(
   libosmesa6-dev           # off-screen OpenGL for climb images
   libpng-dev               # PNG output
   libyaml-cpp-dev          # robot, wall and sweep files
-  libxxhash-dev            # XXH3-64 content hashes of walls (climb walls list/validate)
+  libxxhash-dev            # XXH3-64 content hashes of walls and run ids
   libcli11-dev             # command lines
   libfmt-dev               # formatting
   nlohmann-json3-dev       # meta.json
-  libxxhash-dev            # content hashes of walls and run ids
   libcsv-dev               # CSV results (quoting writer, parser for --resume and reports)
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev         # benchmark programs

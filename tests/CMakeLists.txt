@@ -48,3 +48,11 @@ add_executable(climb_wall_tests test_wall_file.cpp test_wall_families.cpp)
 target_compile_definitions(climb_wall_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(climb_wall_tests PRIVATE climb_walls GTest::gtest GTest::gtest_main)
 gtest_discover_tests(climb_wall_tests DISCOVERY_TIMEOUT 60)
+
+# The `climb` program end to end: the built binary run as a user runs it.
+add_executable(climb_cli_tests test_climb_cli.cpp)
+target_compile_definitions(climb_cli_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           CLIMB_BINARY="$<TARGET_FILE:climb>")
+target_link_libraries(climb_cli_tests PRIVATE climb_cli GTest::gtest GTest::gtest_main)
+add_dependencies(climb_cli_tests climb)
+gtest_discover_tests(climb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
