@@ -18,7 +18,9 @@ std::string format_duration(double s) {
 }
 
 Progress::Progress(int total, int jobs)
-    : total_(total), jobs_(jobs), tty_(::isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
+    : total_(total), jobs_(jobs), tty_(::isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {
+    if (tty_ && total_) std::fprintf(stderr, "[%s] 0/%d", std::string(30, '.').c_str(), total_), std::fflush(stderr);
+}
 
 void Progress::finished(const RunRecord& r, int climbed, int errors) {
     ++count_;

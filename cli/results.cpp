@@ -23,6 +23,9 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string num(double v) { return std::isfinite(v) ? format_number(v) : std::string(); }
+// Times on the simulation clock are k dt_ctrl, summed in floating point: to the
+// nanosecond, so 24.49 does not read 24.490000000000002.
+std::string time_num(double v) { return num(std::round(v * 1e9) / 1e9); }
 
 std::string join(const std::vector<int>& v, char sep) {
     std::string s;
@@ -111,7 +114,7 @@ std::vector<std::string> runs_row(const RunRecord& r) {
     const bool ran = r.result.updates > 0;
     const std::vector<std::string> rest = {
         std::to_string(s.seed), std::to_string(s.repeat), m.climbed ? "true" : "false",
-        m.climbed ? num(m.climb_time) : "", ran ? num(m.best_height) : "", ran ? std::to_string(m.grasps.size()) : "",
+        m.climbed ? time_num(m.climb_time) : "", ran ? num(m.best_height) : "", ran ? std::to_string(m.grasps.size()) : "",
         limbs, sequences, ran ? std::to_string(m.support_min) : "", ran ? num(m.share_support_ge2) : "",
         ran ? num(m.share_support_ge3) : "", ran ? std::to_string(m.downward_regrasps) : "",
         ran ? std::to_string(m.max_limbs_in_flight) : "", std::to_string(r.result.updates),
@@ -221,7 +224,7 @@ void ResultsFolder::write(const RunRecord& r) {
         std::string text = csv_line(head);
         std::vector<double> points(2 * npoints);
         for (const auto& row : r.result.trace) {
-            CsvRow c = {num(row.t)};
+            CsvRow c = {time_num(row.t)};
             for (double v : row.x) c.push_back(num(v));
             for (double v : row.u) c.push_back(num(v));
             for (double v : row.tips) c.push_back(num(v));
@@ -248,7 +251,7 @@ void ResultsFolder::write(const RunRecord& r) {
     for (const auto& x : g)
         grasps += csv_line({id, std::to_string(x.limb),
                             x.limb >= 0 && x.limb < static_cast<int>(r.limb_names.size()) ? r.limb_names[x.limb] : "",
-                            std::to_string(x.hold), num(x.start), num(x.end)});
+                            std::to_string(x.hold), time_num(x.start), time_num(x.end)});
     if (!grasps.empty()) write_all(grasps_fd_, grasps, dir_ + "/grasps.csv");
     // Last: the row that says the run is done.
     write_all(runs_fd_, csv_line(runs_row(r)), dir_ + "/runs.csv");
