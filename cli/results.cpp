@@ -14,6 +14,7 @@
 #include <fstream>
 
 #include "cli/csv.h"
+#include "cli/wall_file.h"
 #include "climbmpc/model.h"
 
 namespace climb::cli {
@@ -73,7 +74,7 @@ void cut_partial_line(const std::string& path, const CsvFile& f, std::vector<std
     notes.push_back(fmt::format("{}: its last line was cut short; moved to {}", path, side));
 }
 
-const std::vector<std::string> kResultFiles = {"runs.csv", "grasps.csv", "meta.json", "solve_times", "trace"};
+const std::vector<std::string> kResultFiles = {"runs.csv", "grasps.csv", "meta.json", "solve_times", "trace", "walls"};
 
 }  // namespace
 
@@ -199,6 +200,15 @@ ResultsFolder::~ResultsFolder() {
 
 void ResultsFolder::write(const RunRecord& r) {
     const std::string& id = r.spec.run_id;
+    // The wall itself, by its content hash: the folder is enough to render and
+    // report a run without the wall files it was made from.
+    if (r.spec.wall && !r.spec.wall_hash.empty()) {
+        const std::string path = dir_ + "/walls/" + r.spec.wall_hash + ".yaml";
+        if (!fs::exists(path)) {
+            fs::create_directories(dir_ + "/walls");
+            write_file_atomically(path, climb::walls::write_wall(*r.spec.wall));
+        }
+    }
     // Per-update solve times (climb compare's Mann-Whitney test reads them).
     {
         std::string text = "update,solve_ms\n";

@@ -157,6 +157,7 @@ TEST(ClimbCli, RunClimbsTheGridWall) {
     EXPECT_EQ(std::to_string(trace.size()), row.at("updates"));
     ASSERT_FALSE(trace.empty());
     EXPECT_TRUE(is_number(trace.back().at("joint0_y"))) << "the waist";
+    EXPECT_TRUE(fs::exists(dir + "/out/walls/" + row.at("wall_hash") + ".yaml")) << "the wall travels with the results";
     const nlohmann::json meta = nlohmann::json::parse(slurp(dir + "/out/meta.json"));
     for (const char* k : {"climbmpc_version", "git_revision", "compiler", "cxx_flags", "cpu", "start_time", "end_time"})
         EXPECT_TRUE(meta.contains(k)) << k;
