@@ -10,32 +10,10 @@
 
 #include "climbmpc/model.h"
 #include "solver/closed_loop.h"
+#include "reference_scenario.h"
 
 using namespace climb::solver;
-
-namespace {
-
-std::vector<WallHold> grid_wall() {
-    std::vector<WallHold> wall;
-    int id = 0;
-    for (int j = 0; j < 14; ++j)
-        for (double x : {-0.6, -0.3, 0.0, 0.3, 0.6}) wall.push_back({id++, x, 0.3 * j, 0.8, 15u});
-    return wall;
-}
-
-// 60 holds uniform in [-0.8, 0.8] x [0, 4], stabilities uniform in [0.3, 1].
-std::vector<WallHold> random60_wall() {
-    std::mt19937_64 rng(60);
-    std::uniform_real_distribution<double> X(-0.8, 0.8), Y(0.0, 4.0), S(0.3, 1.0);
-    std::vector<WallHold> wall;
-    for (int i = 0; i < 60; ++i) {
-        const double x = X(rng), y = Y(rng), s = S(rng);
-        wall.push_back({i, x, y, s, 15u});
-    }
-    return wall;
-}
-
-}  // namespace
+using namespace climb::test_scenario;
 
 TEST(ClosedLoop, PatentRuleClimbsTheGridWall) {
     const climb_model* m = climb_model_find("patent10");

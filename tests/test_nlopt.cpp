@@ -14,113 +14,16 @@
 #include "climbmpc/model.h"
 #include "solver/closed_loop.h"
 #include "solver/nlopt_optimizer.h"
+#include "lq_problem.h"
 #include "solver/optimizer.h"
+#include "reference_scenario.h"
 
 using namespace climb::solver;
+using namespace climb::test_scenario;
+using namespace climb::test_lq;
 
 namespace {
 
-// The model and the independent objective of tests/test_sqp.cpp: a two-state
-// kinematic model, x' = u, with the cost
-//   l = 1/2 (x - r)' W (x - r) + sum_i Su_i u_i^2,  Phi = 1/2 wN |x - r|^2,
-// r = (p[0], p[1]), W = diag(p[2], p[3]), Su = (p[4], p[5]), wN = p[6].
-constexpr int kNx = 2;
-void lq_step(const double* x, const double* u, double h, double* xn) {
-    for (int i = 0; i < kNx; ++i) xn[i] = x[i] + h * u[i];
-}
-void lq_step_sens(const double* x, const double* u, double h, double* xn, double* A, double* B) {
-    lq_step(x, u, h, xn);
-    for (int i = 0; i < kNx * kNx; ++i) A[i] = B[i] = 0.0;
-    for (int i = 0; i < kNx; ++i) {
-        A[i * (kNx + 1)] = 1.0;
-        B[i * (kNx + 1)] = h;
-    }
-}
-void lq_cost(const double* x, const double* u, const double* p, const double*, int, double* l) {
-    *l = 0;
-    for (int i = 0; i < kNx; ++i) *l += 0.5 * p[2 + i] * (x[i] - p[i]) * (x[i] - p[i]) + p[4 + i] * u[i] * u[i];
-}
-void lq_cost_hess(const double* x, const double* u, const double* p, const double* h, int n, double* l, double* g,
-                  double* H) {
-    lq_cost(x, u, p, h, n, l);
-    const int nz = 2 * kNx;
-    for (int i = 0; i < nz * nz; ++i) H[i] = 0.0;
-    for (int i = 0; i < kNx; ++i) {
-        g[i] = p[2 + i] * (x[i] - p[i]);
-        g[kNx + i] = 2 * p[4 + i] * u[i];
-        H[i * (nz + 1)] = p[2 + i];
-        H[(kNx + i) * (nz + 1)] = 2 * p[4 + i];
-    }
-}
-void lq_terminal(const double* x, const double* p, const double*, int, double* phi) {
-    *phi = 0;
-    for (int i = 0; i < kNx; ++i) *phi += 0.5 * p[6] * (x[i] - p[i]) * (x[i] - p[i]);
-}
-void lq_terminal_hess(const double* x, const double* p, const double* h, int n, double* phi, double* g, double* H) {
-    lq_terminal(x, p, h, n, phi);
-    for (int i = 0; i < kNx * kNx; ++i) H[i] = 0.0;
-    for (int i = 0; i < kNx; ++i) {
-        g[i] = p[6] * (x[i] - p[i]);
-        H[i * (kNx + 1)] = p[6];
-    }
-}
-
-climb_model lq_model() {
-    climb_model m{};
-    m.name = "lq";
-    m.nx = m.nu = m.nq = kNx;
-    m.np = 7;
-    m.step = lq_step;
-    m.step_sens = lq_step_sens;
-    m.stage_cost = lq_cost;
-    m.stage_cost_hess = m.stage_cost_hess_tipspace = lq_cost_hess;
-    m.terminal_cost = lq_terminal;
-    m.terminal_cost_hess = m.terminal_cost_hess_tipspace = lq_terminal_hess;
-    return m;
-}
-
-double lq_objective(const std::vector<double>& p, const Eigen::Vector2d& x0, const Eigen::VectorXd& U, int N, double h) {
-    Eigen::Vector2d x = x0;
-    const Eigen::Vector2d r(p[0], p[1]);
-    double J = 0;
-    for (int k = 0; k < N; ++k) {
-        const Eigen::Vector2d u = U.segment<2>(2 * k), e = x - r;
-        for (int i = 0; i < 2; ++i)
-            J += 0.5 * p[2 + i] * (h * e[i] * e[i] + h * h * e[i] * u[i] + h * h * h / 3 * u[i] * u[i]) +
-                 h * p[4 + i] * u[i] * u[i];
-        x += h * u;
-    }
-    return J + 0.5 * p[6] * (x - r).squaredNorm();
-}
-
-void quadratic_model(const std::function<double(const Eigen::VectorXd&)>& f, int n, Eigen::VectorXd& g,
-                     Eigen::MatrixXd& H) {
-    const double e = 1e-2;
-    const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
-    g.resize(n);
-    H.resize(n, n);
-    for (int i = 0; i < n; ++i) {
-        Eigen::VectorXd ei = Eigen::VectorXd::Unit(n, i) * e;
-        g[i] = (f(z + ei) - f(z - ei)) / (2 * e);
-        for (int j = 0; j < n; ++j) {
-            Eigen::VectorXd ej = Eigen::VectorXd::Unit(n, j) * e;
-            H(i, j) = (f(z + ei + ej) - f(z + ei - ej) - f(z - ei + ej) + f(z - ei - ej)) / (4 * e * e);
-        }
-    }
-}
-
-Ocp lq_ocp(const climb_model& m, int N, double bound) {
-    Ocp ocp;
-    ocp.model = &m;
-    ocp.stages = N;
-    ocp.horizon = 1.0;
-    ocp.p = {1.0, -0.5, 4.0, 2.0, 0.05, 0.1, 3.0};
-    ocp.u_lower.assign(2, -bound);
-    ocp.u_upper.assign(2, bound);
-    ocp.x_lower.assign(2, -INFINITY);
-    ocp.x_upper.assign(2, INFINITY);
-    return ocp;
-}
 
 // Tight tolerances for the known optima.
 OptimizerOptions tight(const char* algorithm) {
@@ -131,28 +34,6 @@ OptimizerOptions tight(const char* algorithm) {
     o.nlopt_xtol_rel = 1e-12;
     o.kkt_tolerance = 1e-9;
     return o;
-}
-
-// The reference climbing OCP of test_sqp.cpp (patent10, the grid wall's holds).
-Ocp climbing_ocp(const climb_model& m) {
-    Ocp ocp = reference_ocp(m);
-    for (int k = 0; k <= m.ntips; ++k) {
-        ocp.p[m.p_qh + k] = 0.3 + 0.1 * k;
-        ocp.p[m.p_sh + k] = 10.0;
-    }
-    for (int k = 0; k < m.ntips; ++k) ocp.p[m.p_sm + k] = ocp.p[m.p_smf + k] = 1.0;
-    for (int i = 0; i < m.nu; ++i) ocp.p[m.p_su + i] = 1.0;
-    for (double x : {-0.6, -0.3, 0.0, 0.3, 0.6})
-        for (int j = 0; j < 14; ++j) ocp.holds.insert(ocp.holds.end(), {x, 0.3 * j, 0.8, 15.0});
-    return ocp;
-}
-
-std::vector<WallHold> grid_wall() {
-    std::vector<WallHold> wall;
-    int id = 0;
-    for (int j = 0; j < 14; ++j)
-        for (double x : {-0.6, -0.3, 0.0, 0.3, 0.6}) wall.push_back({id++, x, 0.3 * j, 0.8, 15u});
-    return wall;
 }
 
 }  // namespace
@@ -196,28 +77,7 @@ TEST_P(NloptLinearQuadratic, ActiveInputBoundsSatisfyKkt) {
     const SolveStats st = solver->solve(ocp, x0);
     EXPECT_EQ(st.status, SolveStatus::Converged) << to_string(st.status) << " kkt " << st.kkt;
 
-    const Eigen::Vector2d x0v(x0[0], x0[1]);
-    const Eigen::VectorXd U = Eigen::Map<const Eigen::VectorXd>(solver->inputs().data(), 2 * N);
-    const auto J = [&](const Eigen::VectorXd& V) { return lq_objective(ocp.p, x0v, V, N, ocp.stage_length()); };
-    int active = 0;
-    for (int i = 0; i < 2 * N; ++i) {
-        const double e = 1e-6;
-        Eigen::VectorXd up = U, dn = U;
-        up[i] += e;
-        dn[i] -= e;
-        const double gi = (J(up) - J(dn)) / (2 * e);
-        EXPECT_LE(std::fabs(U[i]), bound + 1e-12);
-        if (U[i] > bound - 1e-6) {
-            ++active;
-            EXPECT_LE(gi, 1e-6) << i;
-        } else if (U[i] < -bound + 1e-6) {
-            ++active;
-            EXPECT_GE(gi, -1e-6) << i;
-        } else {
-            EXPECT_NEAR(gi, 0.0, 1e-6) << i;
-        }
-    }
-    EXPECT_GE(active, 2) << "the test must have active bounds";
+    expect_box_kkt(ocp, x0, solver->inputs(), N, bound);
 }
 
 // A budget of one evaluation ends the update with IterationLimit, not an exception.
