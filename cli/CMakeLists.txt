@@ -49,3 +49,4 @@ target_link_libraries(climb_cli PUBLIC climb_walls climb_solver fmt::fmt nlohman
 add_executable(climb main.cpp)
 target_include_directories(climb PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(climb PRIVATE climb_cli)
+add_subdirectory(render)

@@ -56,3 +56,10 @@ target_compile_definitions(climb_cli_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_S
 target_link_libraries(climb_cli_tests PRIVATE climb_cli GTest::gtest GTest::gtest_main)
 add_dependencies(climb_cli_tests climb)
 gtest_discover_tests(climb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Climb images: rendered off-screen by OSMesa (no X server), checked pixel by pixel.
+add_executable(climb_render_tests test_render.cpp)
+target_compile_definitions(climb_render_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_package(GIF REQUIRED)
+target_link_libraries(climb_render_tests PRIVATE climb_render climb_walls GIF::GIF GTest::gtest GTest::gtest_main)
+gtest_discover_tests(climb_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
