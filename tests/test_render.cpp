@@ -129,9 +129,13 @@ TEST(Render, HeatMapIsTheSpecsField) {
     // W far from holds is the hold count; at a hold of stability 1, one term is 0.
     EXPECT_NEAR(field_w(wall, 100, -0.3, 0.3), (1 - 0.5 / (1 + 100 * 0.36)) * (1 - 0.5 / (1 + 100 * 0.36)) +
                                                   std::pow(1 - 0.8 / (1 + 100 * (0.09 + 0.81)), 2), 1e-12);
+    // The heat map's colour: the depth 3 - W on the wall's colour scale (texture filtering
+    // between grid cells: a few levels off at most).
+    const FieldScale sc = field_scale(wall, 100);
+    EXPECT_NEAR(sc.hi, 3 - field_w(wall, 100, -0.3, 0.3), 1e-12);  // the deepest hold centre: stability 1
     for (Point p : {Point{-0.4, 0.9}, Point{0.35, 0.75}}) {
         const double depth = 3 - field_w(wall, 100, p.x, p.y);
-        EXPECT_LE(dist(pixel(img, L.to_px(p)), field_color(depth)), 3) << p.x << ", " << p.y;
+        EXPECT_LE(dist(pixel(img, L.to_px(p)), field_color(sc.normalise(depth))), 3) << p.x << ", " << p.y;
     }
     EXPECT_LE(dist(pixel(img, L.to_px({-0.3, 0.3})), stability_color(1.0)), 1);
 }
@@ -186,8 +190,11 @@ TEST(Render, FramesAndGifHaveOneImagePerInterval) {
     EXPECT_EQ(gif->SHeight, o.frame_height);
     // The loop extension is there (NETSCAPE2.0 before the first image).
     bool loops = false;
-    for (int i = 0; i < gif->ExtensionBlockCount; ++i)
-        loops |= gif->ExtensionBlocks[i].ByteCount == 11 && std::string(reinterpret_cast<char*>(gif->ExtensionBlocks[i].Bytes), 11) == "NETSCAPE2.0";
+    // (giflib files the extensions before an image with that image.)
+    const SavedImage& first = gif->SavedImages[0];
+    for (int i = 0; i < first.ExtensionBlockCount; ++i)
+        loops |= first.ExtensionBlocks[i].ByteCount == 11 &&
+                 std::string(reinterpret_cast<char*>(first.ExtensionBlocks[i].Bytes), 11) == "NETSCAPE2.0";
     EXPECT_TRUE(loops);
     DGifCloseFile(gif, &gerr);
 }

@@ -1,5 +1,6 @@
 #include "cli/render/field.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace climb::render {
@@ -32,6 +33,19 @@ FieldGrid field_depth_grid(const walls::Wall& wall, double sigma, int nx, int ny
         }
     }
     return g;
+}
+
+FieldScale field_scale(const walls::Wall& wall, double sigma) {
+    const double n = static_cast<double>(wall.holds.size());
+    FieldScale sc;
+    sc.lo = 1e300;
+    sc.hi = -1e300;
+    for (int j = 0; j <= 100; ++j)
+        for (int i = 0; i <= 100; ++i)
+            sc.lo = std::min(sc.lo, n - field_w(wall, sigma, -wall.width / 2 + wall.width * i / 100, wall.height * j / 100));
+    for (const walls::Hold& h : wall.holds) sc.hi = std::max(sc.hi, n - field_w(wall, sigma, h.x, h.y));
+    if (!(sc.hi > sc.lo)) sc.hi = sc.lo + 1;
+    return sc;
 }
 
 std::vector<Segment2> contour(const FieldGrid& g, double level) {

@@ -22,6 +22,15 @@ struct FieldGrid {
 };
 FieldGrid field_depth_grid(const walls::Wall& wall, double sigma, int nx, int ny);
 
+// The heat map's colour scale for a wall: depth `lo` (the shallowest point of a fixed
+// 101 x 101 grid over the wall) is the lightest colour, `hi` (the deepest hold centre) the
+// darkest. Fixed by the wall and sigma alone, so overview and frames, any size, agree.
+struct FieldScale {
+    double lo = 0, hi = 1;
+    double normalise(double depth) const { return hi > lo ? (depth - lo) / (hi - lo) : 0.0; }
+};
+FieldScale field_scale(const walls::Wall& wall, double sigma);
+
 // Contour segments of the grid at `level` by marching squares, in grid coordinates
 // (cell-centre units: x = i, y = j).
 struct Segment2 {

@@ -14,6 +14,8 @@ struct GlCanvas::Impl {
     OSMesaContext ctx = nullptr;
     std::vector<std::uint8_t> buffer;  // OSMesa renders straight into it
     GLuint texture = 0;
+    const Image* uploaded = nullptr;  // what `texture` holds
+    int uploaded_w = 0, uploaded_h = 0;
 };
 
 GlCanvas::GlCanvas(int width, int height) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
@@ -72,6 +74,18 @@ void GlCanvas::load(const Image& img) {
     if (img.width != width_ || img.height != height_) throw std::runtime_error("GlCanvas::load: size mismatch");
     glFinish();
     std::memcpy(impl_->buffer.data(), img.rgba.data(), impl_->buffer.size());
+}
+
+Image GlCanvas::read_downsampled(int factor) {
+    glFinish();
+    // Lend the buffer to an Image (a swap, no copy) and take it back: OSMesa keeps its address.
+    Image view;
+    view.width = width_;
+    view.height = height_;
+    view.rgba.swap(impl_->buffer);
+    Image out = downsample(view, factor);
+    impl_->buffer.swap(view.rgba);
+    return out;
 }
 
 Image GlCanvas::read() {
@@ -150,12 +164,18 @@ void GlCanvas::dashed(Vec2 a, Vec2 b, double w, double dash, double gap, Rgba c)
 void GlCanvas::textured_rect(double x0, double y0, double x1, double y1, const Image& tex) {
     if (!impl_->texture) glGenTextures(1, &impl_->texture);
     glBindTexture(GL_TEXTURE_2D, impl_->texture);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, tex.width, tex.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex.rgba.data());
+    // Frames draw the same heat map again and again: upload it once.
+    if (impl_->uploaded != &tex || impl_->uploaded_w != tex.width || impl_->uploaded_h != tex.height) {
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, tex.width, tex.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex.rgba.data());
+        impl_->uploaded = &tex;
+        impl_->uploaded_w = tex.width;
+        impl_->uploaded_h = tex.height;
+    }
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
     glBegin(GL_QUADS);

@@ -35,6 +35,8 @@ public:
     void load(const Image& img);
     // Finishes drawing and returns the pixels, rows top to bottom.
     Image read();
+    // The same box-filtered by `factor` (downsample(read(), factor) without the copy).
+    Image read_downsampled(int factor);
 
     void rect(double x0, double y0, double x1, double y1, Rgba c);
     void disc(Vec2 c, double r, Rgba col);
@@ -44,7 +46,8 @@ public:
     // Round joins: segments and discs; opaque colours only look right (no double blending).
     void polyline(const std::vector<Vec2>& pts, double w, Rgba c);
     void dashed(Vec2 a, Vec2 b, double w, double dash, double gap, Rgba c);
-    // An RGBA image stretched over the rectangle, linearly filtered.
+    // An RGBA image stretched over the rectangle, linearly filtered. The texture is uploaded
+    // once per image (by address and size): keep `tex` alive and unchanged while drawing it.
     void textured_rect(double x0, double y0, double x1, double y1, const Image& tex);
 
 private:

@@ -28,6 +28,18 @@ void Image::blend(int x, int y, Rgba c, double coverage) {
 Image downsample(const Image& src, int factor) {
     if (factor <= 1) return src;
     Image out(src.width / factor, src.height / factor);
+    if (factor == 2) {
+        // The common case, unrolled: two source rows per output row.
+        const std::size_t stride = static_cast<std::size_t>(src.width) * 4;
+        for (int y = 0; y < out.height; ++y) {
+            const std::uint8_t* a = &src.rgba[static_cast<std::size_t>(2 * y) * stride];
+            const std::uint8_t* b = a + stride;
+            std::uint8_t* q = &out.rgba[static_cast<std::size_t>(y) * out.width * 4];
+            for (int x = 0; x < out.width; ++x, a += 8, b += 8, q += 4)
+                for (int c = 0; c < 4; ++c) q[c] = static_cast<std::uint8_t>((a[c] + a[c + 4] + b[c] + b[c + 4] + 2) >> 2);
+        }
+        return out;
+    }
     const unsigned n = static_cast<unsigned>(factor * factor);
     for (int y = 0; y < out.height; ++y) {
         for (int x = 0; x < out.width; ++x) {

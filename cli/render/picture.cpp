@@ -47,7 +47,7 @@ PlotLayout plot_layout(const walls::Wall& wall, int width, int height, bool fram
     L.y0 = L.margin + (avail_h - wall.height * L.ppm) / 2;
     L.x1 = L.x0 + wall.width * L.ppm;
     L.y1 = L.y0 + wall.height * L.ppm;
-    L.panel_x0 = L.x1 + 28 * L.u;
+    L.panel_x0 = L.x1 + 64 * L.u;  // room for the goal label
     L.panel_x1 = W - L.margin;
     L.wall_width = wall.width;
     return L;
@@ -59,7 +59,20 @@ std::size_t sample_at(const Scene& s, double t) {
     return it == s.trace.begin() ? 0 : static_cast<std::size_t>(it - s.trace.begin()) - 1;
 }
 
-ClimbPainter::ClimbPainter(const Scene& scene, const RenderOptions& options) : scene_(scene), opt_(options) {}
+ClimbPainter::ClimbPainter(const Scene& scene, const RenderOptions& options)
+    : scene_(scene), opt_(options), field_scale_(field_scale(scene.wall, scene.sigma)) {}
+
+// Contours at a quarter, half and three quarters of the colour scale.
+const std::vector<Segment2>& ClimbPainter::field_contours(int nx, int ny) {
+    auto it = contours_.find({nx, ny});
+    if (it != contours_.end()) return it->second;
+    std::vector<Segment2> all;
+    for (double t : {0.25, 0.5, 0.75}) {
+        const std::vector<Segment2> c = contour(field(nx, ny), field_scale_.lo + t * (field_scale_.hi - field_scale_.lo));
+        all.insert(all.end(), c.begin(), c.end());
+    }
+    return contours_.emplace(std::make_pair(nx, ny), std::move(all)).first->second;
+}
 ClimbPainter::~ClimbPainter() = default;
 
 GlCanvas& ClimbPainter::canvas(int w, int h) {
@@ -82,7 +95,7 @@ const Image& ClimbPainter::field_texture(int nx, int ny) {
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
             // sqrt: the wells' rims stay visible, not only their centres.
-            const Rgba c = field_color(g.at(i, j));
+            const Rgba c = field_color(field_scale_.normalise(g.at(i, j)));
             std::uint8_t* p = &tex.rgba[(static_cast<std::size_t>(j) * nx + i) * 4];
             p[0] = c.r;
             p[1] = c.g;
@@ -124,6 +137,31 @@ Image ClimbPainter::draw(const View& v) {
     const double t_end = s.trace.back().t;
     const double t_now = v.frame ? std::min(v.t, t_end) : t_end;
     const std::size_t i_now = sample_at(s, t_now);
+    // Words of `str` on lines no wider than `max_w` at `px` (a word is never split).
+    auto wrap = [&](const std::string& str, double px, double max_w) {
+        std::vector<std::string> out;
+        std::string line, word;
+        auto flush_word = [&] {
+            if (word.empty()) return;
+            const std::string cand = line.empty() ? word : line + " " + word;
+            if (!line.empty() && font_.width(cand, px) > max_w) {
+                out.push_back(line);
+                line = word;
+            } else {
+                line = cand;
+            }
+            word.clear();
+        };
+        for (char c : str) {
+            if (c == ' ')
+                flush_word();
+            else
+                word += c;
+        }
+        flush_word();
+        if (!line.empty()) out.push_back(line);
+        return out;
+    };
 
     struct TextItem {
         double x, y;
@@ -155,16 +193,11 @@ Image ClimbPainter::draw(const View& v) {
         const int nx = std::max(8, static_cast<int>(std::ceil(wall.width * ppm / 2))),
                   ny = std::max(8, static_cast<int>(std::ceil(wall.height * ppm / 2)));
         gl.textured_rect(px0 * k, py0 * k, px1 * k, py1 * k, field_texture(nx, ny));
-        const FieldGrid& g = field(nx, ny);
-        for (double level : {0.15, 0.45, 0.75}) {
-            for (const Segment2& sg : contour(g, level)) {
-                // Grid cell centre (i, j) -> pixels.
-                auto gp = [&](double i, double j) {
-                    return Vec2{(px0 + (i + 0.5) * (px1 - px0) / g.nx) * k, (py0 + (j + 0.5) * (py1 - py0) / g.ny) * k};
-                };
-                gl.segment(gp(sg.ax, sg.ay), gp(sg.bx, sg.by), 1.0 * u * k, kContourColor);
-            }
-        }
+        // Grid cell centre (i, j) -> pixels.
+        auto gp = [&](double i, double j) {
+            return Vec2{(px0 + (i + 0.5) * (px1 - px0) / nx) * k, (py0 + (j + 0.5) * (py1 - py0) / ny) * k};
+        };
+        for (const Segment2& sg : field_contours(nx, ny)) gl.segment(gp(sg.ax, sg.ay), gp(sg.bx, sg.by), 1.0 * u * k, kContourColor);
     } else {
         gl.rect(px0 * k, py0 * k, px1 * k, py1 * k, kWallColor);
     }
@@ -184,16 +217,18 @@ Image ClimbPainter::draw(const View& v) {
     {
         const Vec2 a = P({-wall.width / 2, s.goal_height}), b = P({wall.width / 2, s.goal_height});
         gl.dashed(S(a), S(b), 2.5 * u * k, 10 * u * k, 6 * u * k, kGoalColor);
-        text(b.x - 3 * u, a.y - 3 * u, "goal (waist) " + fixed(s.goal_height, 2) + " m", fs(12), kGoalColor, 1, 1, true, true);
+        // In the gap right of the wall: over the wall it would cover holds' labels.
+        text(b.x + 4 * u, a.y, "goal", fs(12), kGoalColor, 0, 1, true);
+        text(b.x + 4 * u, a.y, fixed(s.goal_height, 2) + " m", fs(11), kGoalColor, 0, 0);
     }
 
     // --- holds: disc size and darkness = stability ---
     std::map<int, const walls::Hold*> hold_by_id;
     for (const walls::Hold& h : wall.holds) hold_by_id[h.id] = &h;
-    const double hs = std::max(0.6, ppm / 200.0);  // discs shrink with the wall's scale
+    const double hs = ppm / 200.0;  // discs scale with the wall (radius at 200 px/m = style.h's)
     for (const walls::Hold& h : wall.holds) {
         const Vec2 c = P({h.x, h.y});
-        const double r = stability_radius(h.stability) * hs * u;
+        const double r = stability_radius(h.stability) * hs;
         gl.disc(S(c), (r + 1.0 * u) * k, rgb(0xffffff, 200));
         gl.disc(S(c), r * k, stability_color(h.stability));
     }
@@ -205,11 +240,12 @@ Image ClimbPainter::draw(const View& v) {
     std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp* a, const Grasp* b) { return a->start_s < b->start_s; });
     std::set<int> used_holds;
     for (const Grasp* g : grasps) used_holds.insert(g->hold_id);
+    // Frames are small: no ids. The overview labels every hold unless they would crowd.
     const bool label_all = wall.holds.size() <= 130 && ppm * 0.2 > 28 * u;
     for (const walls::Hold& h : wall.holds) {
-        if (!label_all && !used_holds.count(h.id)) continue;
+        if (v.frame || (!label_all && !used_holds.count(h.id))) continue;
         const Vec2 c = P({h.x, h.y});
-        const double r = stability_radius(h.stability) * hs * u;
+        const double r = stability_radius(h.stability) * hs;
         text(c.x - r * 0.7, c.y - r * 0.7, std::to_string(h.id), fs(v.frame ? 8.5 : 10), kMutedText, 1, 1, false, true);
     }
 
@@ -269,7 +305,7 @@ Image ClimbPainter::draw(const View& v) {
         const walls::Hold& h = *it->second;
         const Vec2 c = P({h.x, h.y});
         const int n = rings_on[h.id]++;
-        const double r = stability_radius(h.stability) * hs * u;
+        const double r = stability_radius(h.stability) * hs;
         const double rin = r + (1.5 + 3.4 * n) * u, rout = rin + 2.6 * u;
         const bool active = v.frame && g->end_s >= t_now;
         gl.ring(S(c), rin * k, (rout + (active ? 1.5 * u : 0)) * k, limb_color(g->limb));
@@ -283,7 +319,7 @@ Image ClimbPainter::draw(const View& v) {
             const walls::Hold& h = *it->second;
             const Vec2 c = P({h.x, h.y});
             const int n = rings_on[h.id];
-            const double r = stability_radius(h.stability) * hs * u + (1.5 + 3.4 * n) * u + 1.5 * u;
+            const double r = stability_radius(h.stability) * hs + (1.5 + 3.4 * n) * u + 1.5 * u;
             const int line = line_on[h.id]++;
             const double lh = fs(10) * 1.05;
             text(c.x + r + 2 * u, c.y - (n * lh) / 2 + line * lh, fixed(g->start_s, 1), fs(10), limb_color(g->limb), 0, 0,
@@ -324,8 +360,10 @@ Image ClimbPainter::draw(const View& v) {
             "run " + s.run_id + " (" + s.get("wall_hash") + ")",
         };
         for (const std::string& l : lines) {
-            text(panel_x0, y, l, fs(12), kMutedText);
-            y += fs(12) * 1.35;
+            for (const std::string& piece : wrap(l, fs(12), panel_x1 - panel_x0)) {
+                text(panel_x0, y, piece, fs(12), kMutedText);
+                y += fs(12) * 1.35;
+            }
         }
         y += 8 * u;
     }
@@ -353,27 +391,27 @@ Image ClimbPainter::draw(const View& v) {
         double x = panel_x0;
         const double sizes[] = {0.25, 0.5, 0.75, 1.0};
         for (double st : sizes) {
-            const double r = stability_radius(st) * hs * u;
+            const double r = stability_radius(st) * hs;
             gl.disc(S({x + r, y + lh * 0.5}), r * k, stability_color(st));
             text(x + 2 * r + 3 * u, y + lh * 0.5, fixed(st, 2), fs(11), kMutedText, 0, 0.5);
-            x += 2 * r + 38 * u;
+            x += 2 * r + 3 * u + font_.width(fixed(st, 2), fs(11)) + 10 * u;
         }
-        text(x + 4 * u, y + lh * 0.5, "hold stability (its id beside it)", fs(12), kTextColor, 0, 0.5);
+        text(x + 4 * u, y + lh * 0.5, "hold stability, id top left", fs(12), kTextColor, 0, 0.5);
         y += lh;
         gl.disc(S({panel_x0 + 9 * u, y + lh * 0.5}), 5 * u * k, stability_color(0.7));
         gl.ring(S({panel_x0 + 9 * u, y + lh * 0.5}), 6.5 * u * k, 9.1 * u * k, limb_color(0));
         text(panel_x0 + 22 * u, y + lh * 0.5, "12.3", fs(10), limb_color(0), 0, 0.5, true);
-        text(panel_x0 + 60 * u, y + lh * 0.5, "a grasp: ring in the limb's colour, time it began (s)", fs(12), kTextColor, 0, 0.5);
+        text(panel_x0 + 70 * u, y + lh * 0.5, "a grasp: ring in the limb's colour, time it began (s)", fs(12), kTextColor, 0, 0.5);
         y += lh;
         gl.polyline({S({panel_x0, y + lh * 0.5}), S({panel_x0 + sw, y + lh * 0.3})}, 2.2 * u * k, faded(limb_color(1), 0.55));
-        text(panel_x0 + 60 * u, y + lh * 0.5, "tip path; robot every " + fixed(pose_times.size() > 1 ? pose_times[1] : t_end, 1) +
+        text(panel_x0 + 70 * u, y + lh * 0.5, "tip path; robot every " + fixed(pose_times.size() > 1 ? pose_times[1] : t_end, 1) +
                                                    " s, earlier = fainter, last pose solid", fs(12), kTextColor, 0, 0.5);
         y += lh;
         if (opt_.field) {
             for (int i = 0; i < 10; ++i)
                 gl.rect((panel_x0 + i * 4.5 * u) * k, (y + lh * 0.2) * k, (panel_x0 + (i + 1) * 4.5 * u) * k, (y + lh * 0.8) * k,
                         field_color(i / 9.0));
-            text(panel_x0 + 60 * u, y + lh * 0.5, "potential field W (spec §3): darker = deeper well; contours", fs(12), kTextColor, 0, 0.5);
+            text(panel_x0 + 70 * u, y + lh * 0.5, "potential field W (spec §3): darker = deeper well; contours", fs(12), kTextColor, 0, 0.5);
             y += lh;
         }
         y += 6 * u;
@@ -403,10 +441,10 @@ Image ClimbPainter::draw(const View& v) {
             text(tx0 - 4 * u, hy1, "0", fs(10), kMutedText, 1, 1);
             text(tx0 - 4 * u, ty0, fixed(hmax, 1), fs(10), kMutedText, 1, 0);
             std::vector<Vec2> curve;
-            for (std::size_t i = 0; i < s.trace.size(); ++i)
+            for (std::size_t i = 0; i <= i_now; ++i)
                 if (!s.trace[i].joints.empty()) curve.push_back(S({TX(s.trace[i].t), HY(s.trace[i].joints[0].y)}));
             gl.polyline(curve, 1.8 * u * k, faded(kBodyColor, 0.75));
-            if (s.climbed) {
+            if (s.climbed && s.climb_time <= t_now + 1e-9) {
                 gl.disc(S({TX(s.climb_time), HY(s.goal_height)}), 4 * u * k, kGoalColor);
             }
         }
@@ -416,8 +454,8 @@ Image ClimbPainter::draw(const View& v) {
             gl.rect(tx0 * k, (ry + 1 * u) * k, tx1 * k, (ry + row_h - 1 * u) * k, rgb(0xf2f2f2));
             text(panel_x0, ry + row_h / 2, s.limbs[l], fs(v.frame ? 9 : 11), lc, 0, 0.5, true);
             for (const Grasp& g : s.grasps) {
-                if (g.limb != static_cast<int>(l)) continue;
-                const double a = TX(g.start_s), b = TX(std::min(g.end_s, tmax));
+                if (g.limb != static_cast<int>(l) || g.start_s > t_now + 1e-9) continue;
+                const double a = TX(g.start_s), b = TX(std::min({g.end_s, tmax, t_now}));
                 gl.rect(a * k, (ry + 2 * u) * k, std::max(a + 1, b) * k, (ry + row_h - 2 * u) * k, faded(lc, 0.75));
                 const std::string id = std::to_string(g.hold_id);
                 if (b - a > font_.width(id, fs(v.frame ? 8.5 : 10), true) + 3 * u)

@@ -32,6 +32,7 @@ private:
     GlCanvas& canvas(int w, int h);
     const FieldGrid& field(int nx, int ny);
     const Image& field_texture(int nx, int ny);
+    const std::vector<Segment2>& field_contours(int nx, int ny);
 
     const Scene& scene_;
     RenderOptions opt_;
@@ -39,6 +40,8 @@ private:
     std::map<std::pair<int, int>, std::unique_ptr<GlCanvas>> canvases_;
     std::map<std::pair<int, int>, FieldGrid> fields_;
     std::map<std::pair<int, int>, Image> textures_;
+    std::map<std::pair<int, int>, std::vector<Segment2>> contours_;
+    FieldScale field_scale_;
 };
 
 // Where things go on a picture of `width` x `height` pixels: the wall on the left at its
