@@ -89,6 +89,9 @@ void GifWriter::close() {
         throw gif_error(path_, err);
     }
     std::error_code ec;
+    // giflib creates its file owner-only (0600); images are for everyone, like the PNGs.
+    namespace fs = std::filesystem;
+    fs::permissions(tmp_, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read, ec);
     std::filesystem::rename(tmp_, path_, ec);
     if (ec) throw std::runtime_error(path_ + ": " + ec.message());
 }

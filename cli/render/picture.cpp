@@ -419,12 +419,14 @@ Image ClimbPainter::draw(const View& v) {
 
     // --- timeline: waist height over time, then each limb's grasps (hold ids in the bars) ---
     {
-        const double label_w = v.frame ? 70 * u : 92 * u;
+        double label_w = 0;
+        for (const std::string& n : s.limbs) label_w = std::max(label_w, font_.width(n, fs(v.frame ? 9 : 11), true));
+        label_w += 8 * u;
         const double tx0 = panel_x0 + label_w, tx1 = panel_x1 - 6 * u;
-        const double ty1 = H - m - fs(11) * 1.6;
-        const double row_h = std::max(fs(v.frame ? 10 : 12) * 1.5, 14 * u);
+        const double ty1 = H - m - fs(10) * 2.5;  // room for the time axis and its caption
+        const double row_h = std::max(fs(v.frame ? 10 : 12) * 1.7, 14 * u);
         const double rows_h = row_h * nl;
-        const double ty0 = std::max(y + 8 * u, ty1 - rows_h - std::max(60 * u, (ty1 - y) * 0.55));
+        const double ty0 = y + 16 * u;
         const double hy1 = ty1 - rows_h - 8 * u;  // bottom of the height chart
         const double tmax = std::max(1.0, t_end);
         auto TX = [&](double t) { return tx0 + (tx1 - tx0) * t / tmax; };

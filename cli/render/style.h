@@ -2,19 +2,15 @@
 // images"); the pixel tests check against these.
 #pragma once
 
-#include <cmath>
-
 #include "cli/render/image.h"
 
 namespace climb::render {
 
 inline const Rgba kPanelColor = rgb(0xffffff);      // outside the wall
 inline const Rgba kWallColor = rgb(0xf6f4ee);       // the wall where W is flat (far from every hold)
-inline const Rgba kWellColor = rgb(0xcfa866);       // the bottom of a full-depth well
-// The heat map: depth N - W in [0, 1] (clamped); sqrt keeps the wells' rims visible.
-inline Rgba field_color(double depth) {
-    return mix(kWallColor, kWellColor, std::sqrt(depth < 0 ? 0.0 : depth > 1 ? 1.0 : depth));
-}
+inline const Rgba kWellColor = rgb(0xd9b877);       // the deepest well of the wall
+// The heat map: depth N - W on the wall's scale (field.h FieldScale), 0 light to 1 dark.
+inline Rgba field_color(double t) { return mix(kWallColor, kWellColor, t < 0 ? 0.0 : t > 1 ? 1.0 : t); }
 inline const Rgba kContourColor = rgb(0xa88a5c, 170);
 inline const Rgba kBodyColor = rgb(0x3a3a3a);       // links several limbs share (torso, pelvis)
 inline const Rgba kGoalColor = rgb(0x1b7a3a);
