@@ -11,6 +11,9 @@ packages=(
   libsundials-dev          # CVODE/CVODES (plant and sensitivity integration)
   libosmesa6-dev           # off-screen OpenGL for climb images
   libpng-dev               # PNG output
+  libfreetype-dev          # text in climb images (FreeType)
+  fonts-dejavu-core        # the font of climb images (DejaVu Sans)
+  libgif-dev               # animated GIF of a climb (giflib)
   libyaml-cpp-dev          # robot, wall and sweep files
   libxxhash-dev            # XXH3-64 content hashes of walls and run ids
   libcli11-dev             # command lines

@@ -62,4 +62,7 @@ add_executable(climb_render_tests test_render.cpp)
 target_compile_definitions(climb_render_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(GIF REQUIRED)
 target_link_libraries(climb_render_tests PRIVATE climb_render climb_walls GIF::GIF GTest::gtest GTest::gtest_main)
-gtest_discover_tests(climb_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# OSMesa never frees its framebuffers (tests/lsan_osmesa.supp says why): suppressed for
+# LeakSanitizer, which CI runs (ASAN_OPTIONS=detect_leaks=1).
+gtest_discover_tests(climb_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp:print_suppressions=0")
