@@ -70,12 +70,6 @@ void GlCanvas::clear(Rgba c) {
     glClear(GL_COLOR_BUFFER_BIT);
 }
 
-void GlCanvas::load(const Image& img) {
-    if (img.width != width_ || img.height != height_) throw std::runtime_error("GlCanvas::load: size mismatch");
-    glFinish();
-    std::memcpy(impl_->buffer.data(), img.rgba.data(), impl_->buffer.size());
-}
-
 Image GlCanvas::read_downsampled(int factor) {
     glFinish();
     // Lend the buffer to an Image (a swap, no copy) and take it back: OSMesa keeps its address.
@@ -97,7 +91,8 @@ Image GlCanvas::read() {
 
 static void color(Rgba c) { glColor4ub(c.r, c.g, c.b, c.a); }
 
-static int circle_steps(double r) { return std::clamp(static_cast<int>(std::ceil(2 * M_PI * r / 3.0)), 16, 360); }
+// Chords of about 3 px: round to the eye after the box filter, few triangles for small discs.
+static int circle_steps(double r) { return std::clamp(static_cast<int>(std::ceil(2 * M_PI * r / 3.0)), 8, 360); }
 
 void GlCanvas::rect(double x0, double y0, double x1, double y1, Rgba c) {
     color(c);
@@ -133,32 +128,67 @@ void GlCanvas::ring(Vec2 c, double r_in, double r_out, Rgba col) {
     glEnd();
 }
 
-void GlCanvas::segment(Vec2 a, Vec2 b, double w, Rgba c) {
+// Two triangles of a segment's quad, inside an open glBegin(GL_TRIANGLES).
+static void emit_segment(Vec2 a, Vec2 b, double w) {
     const double dx = b.x - a.x, dy = b.y - a.y, len = std::hypot(dx, dy);
     if (len <= 0) return;
     const double nx = -dy / len * w / 2, ny = dx / len * w / 2;
-    color(c);
-    glBegin(GL_QUADS);
     glVertex2d(a.x + nx, a.y + ny);
     glVertex2d(b.x + nx, b.y + ny);
     glVertex2d(b.x - nx, b.y - ny);
+    glVertex2d(a.x + nx, a.y + ny);
+    glVertex2d(b.x - nx, b.y - ny);
     glVertex2d(a.x - nx, a.y - ny);
+}
+
+// A disc as triangles, inside an open glBegin(GL_TRIANGLES).
+static void emit_disc(Vec2 c, double r) {
+    const int n = circle_steps(r);
+    double px = c.x + r, py = c.y;
+    for (int i = 1; i <= n; ++i) {
+        const double a = 2 * M_PI * i / n, qx = c.x + r * std::cos(a), qy = c.y + r * std::sin(a);
+        glVertex2d(c.x, c.y);
+        glVertex2d(px, py);
+        glVertex2d(qx, qy);
+        px = qx;
+        py = qy;
+    }
+}
+
+void GlCanvas::segment(Vec2 a, Vec2 b, double w, Rgba c) {
+    color(c);
+    glBegin(GL_TRIANGLES);
+    emit_segment(a, b, w);
+    glEnd();
+}
+
+void GlCanvas::segments(const std::vector<std::pair<Vec2, Vec2>>& segs, double w, Rgba c) {
+    // One draw call for all: Mesa's cost is per glBegin/glEnd far more than per triangle.
+    color(c);
+    glBegin(GL_TRIANGLES);
+    for (const auto& [a, b] : segs) emit_segment(a, b, w);
     glEnd();
 }
 
 void GlCanvas::polyline(const std::vector<Vec2>& pts, double w, Rgba c) {
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) segment(pts[i], pts[i + 1], w, c);
-    for (const Vec2& p : pts) disc(p, w / 2, c);
+    color(c);
+    glBegin(GL_TRIANGLES);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) emit_segment(pts[i], pts[i + 1], w);
+    for (const Vec2& p : pts) emit_disc(p, w / 2);
+    glEnd();
 }
 
 void GlCanvas::dashed(Vec2 a, Vec2 b, double w, double dash, double gap, Rgba c) {
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     if (len <= 0) return;
     const double ux = (b.x - a.x) / len, uy = (b.y - a.y) / len;
+    color(c);
+    glBegin(GL_TRIANGLES);
     for (double s = 0; s < len; s += dash + gap) {
         const double e = std::min(len, s + dash);
-        segment({a.x + ux * s, a.y + uy * s}, {a.x + ux * e, a.y + uy * e}, w, c);
+        emit_segment({a.x + ux * s, a.y + uy * s}, {a.x + ux * e, a.y + uy * e}, w);
     }
+    glEnd();
 }
 
 void GlCanvas::textured_rect(double x0, double y0, double x1, double y1, const Image& tex) {

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/render/image.h"
@@ -31,8 +32,6 @@ public:
     // canvas was used on it) and sets pixel coordinates and blending.
     void begin();
     void clear(Rgba c);
-    // Replaces the whole buffer (a saved background); sizes must match.
-    void load(const Image& img);
     // Finishes drawing and returns the pixels, rows top to bottom.
     Image read();
     // The same box-filtered by `factor` (downsample(read(), factor) without the copy).
@@ -43,6 +42,8 @@ public:
     void ring(Vec2 c, double r_in, double r_out, Rgba col);
     // A line of width w with square ends (as a quad; GL's wide lines join badly).
     void segment(Vec2 a, Vec2 b, double w, Rgba c);
+    // Many segments of one width and colour in one draw call.
+    void segments(const std::vector<std::pair<Vec2, Vec2>>& segs, double w, Rgba c);
     // Round joins: segments and discs; opaque colours only look right (no double blending).
     void polyline(const std::vector<Vec2>& pts, double w, Rgba c);
     void dashed(Vec2 a, Vec2 b, double w, double dash, double gap, Rgba c);

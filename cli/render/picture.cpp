@@ -197,7 +197,9 @@ Image ClimbPainter::draw(const View& v) {
         auto gp = [&](double i, double j) {
             return Vec2{(px0 + (i + 0.5) * (px1 - px0) / nx) * k, (py0 + (j + 0.5) * (py1 - py0) / ny) * k};
         };
-        for (const Segment2& sg : field_contours(nx, ny)) gl.segment(gp(sg.ax, sg.ay), gp(sg.bx, sg.by), 1.0 * u * k, kContourColor);
+        std::vector<std::pair<Vec2, Vec2>> segs;
+        for (const Segment2& sg : field_contours(nx, ny)) segs.emplace_back(gp(sg.ax, sg.ay), gp(sg.bx, sg.by));
+        gl.segments(segs, 1.0 * u * k, kContourColor);
     } else {
         gl.rect(px0 * k, py0 * k, px1 * k, py1 * k, kWallColor);
     }

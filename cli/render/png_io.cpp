@@ -40,6 +40,9 @@ bool write_png_file(std::FILE* f, const Image& img, std::vector<png_text>& chunk
     }
     png_init_io(png, f);
     png_set_compression_level(png, zlib_level);
+    // Two candidate filters per row, not libpng's five: a third of the encoding time for
+    // a few per cent in size on these flat-coloured pictures.
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB | PNG_FILTER_UP);
     png_set_IHDR(png, info, img.width, img.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     if (!chunks.empty()) png_set_text(png, info, chunks.data(), static_cast<int>(chunks.size()));

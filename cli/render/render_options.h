@@ -20,7 +20,7 @@ struct RenderOptions {
     int supersample = 2;
     int frame_supersample = 2;
     // Seconds of climb between frames; <= 0: no frames and no GIF.
-    double frame_interval = 2.0;
+    double frame_interval = 2.5;
     bool frames = true;  // images/<run_id>/frame_NNNN.png
     bool gif = true;     // images/<run_id>.gif (built from the same frames)
     // The GIF plays this many times faster than the climb.

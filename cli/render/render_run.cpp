@@ -87,8 +87,8 @@ bool render_run(const std::string& results_dir, const std::string& run_id, const
                     std::snprintf(name, sizeof name, "/frame_%04zu.png", i);
                     TextChunks tc = text_chunks(scene, "frame");
                     tc.emplace_back("t_s", std::to_string(ts[i]));
-                    // Frames are many: a faster zlib level (the files grow ~10%).
-                    write_png(frame_dir + name, f, tc, 3);
+                    // Frames are many: the fastest zlib level (the files grow ~15%).
+                    write_png(frame_dir + name, f, tc, 1);
                 }
                 tm.frames_s += since(t0);
                 t0 = Clock::now();
