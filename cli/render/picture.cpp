@@ -299,34 +299,42 @@ Image ClimbPainter::draw(const View& v) {
             draw_pose(s.trace[sample_at(s, pose_times[i])], 0.18 + 0.32 * i / std::max<std::size_t>(1, pose_times.size()), bone_w);
     }
 
-    // --- grasp rings: the limb's colour around the hold, one ring per grasp ---
-    std::map<int, int> rings_on;
+    // --- grasp rings: one ring per limb that used the hold, in the limb's colour ---
+    // Regrasps of the same hold by the same limb share the ring; its label says how often.
+    struct HoldUse {
+        int hold, limb, count;
+        double first;
+        bool active;
+    };
+    std::vector<HoldUse> uses;
     for (const Grasp* g : grasps) {
-        const auto it = hold_by_id.find(g->hold_id);
+        auto it = std::find_if(uses.begin(), uses.end(), [&](const HoldUse& x) { return x.hold == g->hold_id && x.limb == g->limb; });
+        if (it == uses.end()) {
+            uses.push_back({g->hold_id, g->limb, 0, g->start_s, false});
+            it = uses.end() - 1;
+        }
+        ++it->count;
+        it->active |= v.frame && g->end_s >= t_now;
+    }
+    std::map<int, int> rings_on, line_on;
+    for (const HoldUse& use : uses) rings_on[use.hold]++;
+    std::map<int, int> ring_index;
+    for (const HoldUse& use : uses) {
+        const auto it = hold_by_id.find(use.hold);
         if (it == hold_by_id.end()) continue;
         const walls::Hold& h = *it->second;
         const Vec2 c = P({h.x, h.y});
-        const int n = rings_on[h.id]++;
+        const int n = ring_index[h.id]++;
         const double r = stability_radius(h.stability) * hs;
         const double rin = r + (1.5 + 3.4 * n) * u, rout = rin + 2.6 * u;
-        const bool active = v.frame && g->end_s >= t_now;
-        gl.ring(S(c), rin * k, (rout + (active ? 1.5 * u : 0)) * k, limb_color(g->limb));
-    }
-    // Time labels right of each used hold, stacked, in the limb's colour.
-    if (!v.frame) {
-        std::map<int, int> line_on;
-        for (const Grasp* g : grasps) {
-            const auto it = hold_by_id.find(g->hold_id);
-            if (it == hold_by_id.end()) continue;
-            const walls::Hold& h = *it->second;
-            const Vec2 c = P({h.x, h.y});
-            const int n = rings_on[h.id];
-            const double r = stability_radius(h.stability) * hs + (1.5 + 3.4 * n) * u + 1.5 * u;
-            const int line = line_on[h.id]++;
-            const double lh = fs(10) * 1.05;
-            text(c.x + r + 2 * u, c.y - (n * lh) / 2 + line * lh, fixed(g->start_s, 1), fs(10), limb_color(g->limb), 0, 0,
-                 true, true);
-        }
+        gl.ring(S(c), rin * k, (rout + (use.active ? 1.5 * u : 0)) * k, limb_color(use.limb));
+        if (v.frame) continue;
+        // The time it was first grasped, right of the hold, stacked when several limbs used it.
+        const int lines = rings_on[h.id], line = line_on[h.id]++;
+        const double rx = r + (1.5 + 3.4 * lines) * u + 1.5 * u, lh = fs(10) * 1.05;
+        text(c.x + rx + 2 * u, c.y - (lines * lh) / 2 + line * lh,
+             fixed(use.first, 1) + (use.count > 1 ? " ×" + std::to_string(use.count) : ""), fs(10), limb_color(use.limb), 0, 0,
+             true, true);
     }
 
     // --- the robot now (the last pose, or the frame's) ---
@@ -351,8 +359,11 @@ Image ClimbPainter::draw(const View& v) {
         text(panel_x0, y, s.get("robot") + " · " + solver + " · " + s.get("integrator"), fs(11), kMutedText);
         y += fs(11) * 1.5;
     } else {
-        text(panel_x0, y, verdict, fs(17), s.climbed ? kGoalColor : kFailColor, 0, 0, true);
-        y += fs(17) * 1.4;
+        for (const std::string& piece : wrap(verdict, fs(17), panel_x1 - panel_x0)) {
+            text(panel_x0, y, piece, fs(17), s.climbed ? kGoalColor : kFailColor, 0, 0, true);
+            y += fs(17) * 1.3;
+        }
+        y += fs(17) * 0.1;
         const std::string lines[] = {
             "robot " + s.get("robot") + " · solver " + solver + " · integrator " + s.get("integrator") + " · dt " +
                 s.get("dt_ctrl") + " s · sigma " + s.get("sigma") + " · release " + s.get("release"),
@@ -373,16 +384,36 @@ Image ClimbPainter::draw(const View& v) {
     // Limbs: colour, name, the holds it grasped (in order).
     const double sw = 26 * u;
     for (std::size_t l = 0; l < nl; ++l) {
+        // Hold ids in grasp order; the same hold again and again is written once, "28×6".
         std::string holds;
-        for (const Grasp* g : grasps)
-            if (g->limb == static_cast<int>(l)) holds += (holds.empty() ? "" : " ") + std::to_string(g->hold_id);
+        int last = 0, run = 0;
+        auto flush = [&] {
+            if (run) holds += (holds.empty() ? "" : " ") + std::to_string(last) + (run > 1 ? "×" + std::to_string(run) : "");
+        };
+        for (const Grasp* g : grasps) {
+            if (g->limb != static_cast<int>(l)) continue;
+            if (run && g->hold_id == last) {
+                ++run;
+            } else {
+                flush();
+                last = g->hold_id;
+                run = 1;
+            }
+        }
+        flush();
         const double lh = fs(v.frame ? 11 : 14) * 1.35;
         gl.segment(S({panel_x0, y + lh * 0.45}), S({panel_x0 + sw, y + lh * 0.45}), 5 * u * k, limb_color(static_cast<int>(l)));
         gl.disc(S({panel_x0 + sw, y + lh * 0.45}), 4.5 * u * k, limb_color(static_cast<int>(l)));
         text(panel_x0 + sw + 10 * u, y + lh * 0.45, s.limbs[l], fs(v.frame ? 11 : 14), limb_color(static_cast<int>(l)), 0, 0.5, true);
-        if (!v.frame)
-            text(panel_x0 + sw + 10 * u + 110 * u, y + lh * 0.45, "holds " + (holds.empty() ? std::string("none") : holds), fs(13),
-                 kTextColor, 0, 0.5);
+        if (!v.frame) {
+            double name_w = 0;
+            for (const std::string& n : s.limbs) name_w = std::max(name_w, font_.width(n, fs(14), true));
+            const double hx = panel_x0 + sw + 18 * u + name_w;
+            const auto pieces = wrap("holds " + (holds.empty() ? std::string("none") : holds), fs(13), panel_x1 - hx);
+            for (std::size_t i = 0; i < pieces.size(); ++i)
+                text(hx, y + lh * 0.45 + i * fs(13) * 1.25, pieces[i], fs(13), kTextColor, 0, 0.5);
+            y += (pieces.size() - 1) * fs(13) * 1.25;
+        }
         y += lh;
     }
     y += 6 * u;
@@ -398,23 +429,27 @@ Image ClimbPainter::draw(const View& v) {
             text(x + 2 * r + 3 * u, y + lh * 0.5, fixed(st, 2), fs(11), kMutedText, 0, 0.5);
             x += 2 * r + 3 * u + font_.width(fixed(st, 2), fs(11)) + 10 * u;
         }
-        text(x + 4 * u, y + lh * 0.5, "hold stability, id top left", fs(12), kTextColor, 0, 0.5);
+        // A key's words, wrapped to the panel; y moves past them.
+        auto key = [&](const std::string& str) {
+            const auto pieces = wrap(str, fs(12), panel_x1 - panel_x0 - 70 * u);
+            for (std::size_t i = 0; i < pieces.size(); ++i)
+                text(panel_x0 + 70 * u, y + lh * 0.5 + i * fs(12) * 1.2, pieces[i], fs(12), kTextColor, 0, 0.5);
+            y += lh + (pieces.size() - 1) * fs(12) * 1.2;
+        };
+        text(x + 4 * u, y + lh * 0.5, "hold stability; id top left", fs(12), kTextColor, 0, 0.5);
         y += lh;
         gl.disc(S({panel_x0 + 9 * u, y + lh * 0.5}), 5 * u * k, stability_color(0.7));
         gl.ring(S({panel_x0 + 9 * u, y + lh * 0.5}), 6.5 * u * k, 9.1 * u * k, limb_color(0));
         text(panel_x0 + 22 * u, y + lh * 0.5, "12.3", fs(10), limb_color(0), 0, 0.5, true);
-        text(panel_x0 + 70 * u, y + lh * 0.5, "a grasp: ring in the limb's colour, time it began (s)", fs(12), kTextColor, 0, 0.5);
-        y += lh;
+        key("a limb used the hold: ring in its colour, time of its first grasp there (s), ×n grasps");
         gl.polyline({S({panel_x0, y + lh * 0.5}), S({panel_x0 + sw, y + lh * 0.3})}, 2.2 * u * k, faded(limb_color(1), 0.55));
-        text(panel_x0 + 70 * u, y + lh * 0.5, "tip path; robot every " + fixed(pose_times.size() > 1 ? pose_times[1] : t_end, 1) +
-                                                   " s, earlier = fainter, last pose solid", fs(12), kTextColor, 0, 0.5);
-        y += lh;
+        key("tip paths; the robot every " + fixed(pose_times.size() > 1 ? pose_times[1] : t_end, 1) +
+            " s, fainter = earlier, solid = at the end");
         if (opt_.field) {
             for (int i = 0; i < 10; ++i)
                 gl.rect((panel_x0 + i * 4.5 * u) * k, (y + lh * 0.2) * k, (panel_x0 + (i + 1) * 4.5 * u) * k, (y + lh * 0.8) * k,
                         field_color(i / 9.0));
-            text(panel_x0 + 70 * u, y + lh * 0.5, "potential field W (spec §3): darker = deeper well; contours", fs(12), kTextColor, 0, 0.5);
-            y += lh;
+            key("potential field W of spec §3: darker = deeper well; contour lines");
         }
         y += 6 * u;
     }
