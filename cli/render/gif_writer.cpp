@@ -2,6 +2,7 @@
 
 #include <gif_lib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -10,9 +11,8 @@
 namespace climb::render {
 namespace {
 
-constexpr int kR = 6, kG = 7, kB = 6;  // green gets the extra level: the eye is most sensitive to it
-
-int level(int v, int n) { return (v * (n - 1) + 127) / 255; }
+// style.h's key colours (limbs, goal, failure, text, white), kept exact in every palette.
+const unsigned kKeep[] = {0x0072b2, 0xd55e00, 0x009e73, 0xcc79a7, 0x1b7a3a, 0xb3261e, 0x202020, 0xffffff};
 
 std::runtime_error gif_error(const std::string& what, int code) {
     const char* msg = GifErrorString(code);
@@ -21,24 +21,33 @@ std::runtime_error gif_error(const std::string& what, int code) {
 
 }  // namespace
 
-int gif_palette_index(Rgba c) { return (level(c.r, kR) * kG + level(c.g, kG)) * kB + level(c.b, kB); }
+GifWriter::GifWriter(const std::string& path, int width, int height, const Image& src)
+    : path_(path), tmp_(path + ".tmp"), width_(width), height_(height), nearest_(1 << 18, -1) {
+    // The palette: every other pixel of the source is plenty for median cut, at a quarter the cost.
+    const int sw = std::max(1, src.width / 2), sh = std::max(1, src.height / 2);
+    std::vector<GifByteType> r(static_cast<std::size_t>(sw) * sh), g(r.size()), b(r.size()), out(r.size());
+    for (int y = 0; y < sh; ++y)
+        for (int x = 0; x < sw; ++x) {
+            const Rgba c = src.width ? src.at(std::min(src.width - 1, 2 * x), std::min(src.height - 1, 2 * y)) : Rgba{};
+            const std::size_t i = static_cast<std::size_t>(y) * sw + x;
+            r[i] = c.r;
+            g[i] = c.g;
+            b[i] = c.b;
+        }
+    GifColorType colors[256] = {};
+    // 248 from the picture, and the picture's key colours exactly (a frame may show some that
+    // the overview has few pixels of, e.g. the red time cursor).
+    int ncolors = 256 - static_cast<int>(sizeof kKeep / sizeof kKeep[0]);
+    if (GifQuantizeBuffer(sw, sh, &ncolors, r.data(), g.data(), b.data(), out.data(), colors) != GIF_OK)
+        throw std::runtime_error(path + ": giflib could not make a palette");
+    for (unsigned hex : kKeep) colors[ncolors++] = {static_cast<GifByteType>(hex >> 16), static_cast<GifByteType>(hex >> 8), static_cast<GifByteType>(hex)};
+    for (int i = 0; i < ncolors; ++i) palette_.insert(palette_.end(), {colors[i].Red, colors[i].Green, colors[i].Blue});
 
-GifWriter::GifWriter(const std::string& path, int width, int height)
-    : path_(path), tmp_(path + ".tmp"), width_(width), height_(height) {
     int err = 0;
     GifFileType* gif = EGifOpenFileName(tmp_.c_str(), false, &err);
     if (!gif) throw gif_error(tmp_, err);
     gif_ = gif;
-    GifColorType colors[256] = {};
-    for (int r = 0; r < kR; ++r)
-        for (int g = 0; g < kG; ++g)
-            for (int b = 0; b < kB; ++b) {
-                GifColorType& c = colors[(r * kG + g) * kB + b];
-                c.Red = static_cast<GifByteType>(r * 255 / (kR - 1));
-                c.Green = static_cast<GifByteType>(g * 255 / (kG - 1));
-                c.Blue = static_cast<GifByteType>(b * 255 / (kB - 1));
-            }
-    ColorMapObject* map = GifMakeMapObject(256, colors);
+    ColorMapObject* map = GifMakeMapObject(256, colors);  // a power of two; unused entries stay black
     EGifSetGifVersion(gif, true);  // GIF89a: extensions (delay, loop)
     const int rc = EGifPutScreenDesc(gif, width, height, 8, 0, map);
     GifFreeMapObject(map);
@@ -51,6 +60,26 @@ GifWriter::GifWriter(const std::string& path, int width, int height)
         throw gif_error(tmp_, gif->Error);
 }
 
+int GifWriter::index(Rgba c) {
+    const int key = ((c.r >> 2) << 12) | ((c.g >> 2) << 6) | (c.b >> 2);
+    std::int16_t& slot = nearest_[key];
+    if (slot < 0) {
+        // Nearest to the cell's centre, so the answer does not depend on which colour came first.
+        const int cr = (c.r & ~3) | 2, cg = (c.g & ~3) | 2, cb = (c.b & ~3) | 2;
+        int best = 0;
+        long best_d = -1;
+        for (std::size_t i = 0; i < palette_.size() / 3; ++i) {
+            const long dr = cr - palette_[3 * i], dg = cg - palette_[3 * i + 1], db = cb - palette_[3 * i + 2];
+            const long d = 2 * dr * dr + 4 * dg * dg + 3 * db * db;  // the eye weighs green most
+            if (best_d < 0 || d < best_d) {
+                best_d = d;
+                best = static_cast<int>(i);
+            }
+        }
+        slot = static_cast<std::int16_t>(best);
+    }
+    return slot;
+}
 GifWriter::~GifWriter() {
     if (gif_) {
         int err = 0;
@@ -74,7 +103,7 @@ void GifWriter::add(const Image& frame, int delay_cs) {
         throw gif_error(path_, gif->Error);
     std::vector<GifPixelType> line(static_cast<std::size_t>(width_));
     for (int y = 0; y < height_; ++y) {
-        for (int x = 0; x < width_; ++x) line[x] = static_cast<GifPixelType>(gif_palette_index(frame.at(x, y)));
+        for (int x = 0; x < width_; ++x) line[x] = static_cast<GifPixelType>(index(frame.at(x, y)));
         if (EGifPutLine(gif, line.data(), width_) != GIF_OK) throw gif_error(path_, gif->Error);
     }
 }

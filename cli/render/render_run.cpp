@@ -61,7 +61,8 @@ bool render_run(const std::string& results_dir, const std::string& run_id, const
         ClimbPainter painter(scene, opt);
 
         t0 = Clock::now();
-        write_png(images + "/" + run_id + ".png", painter.overview(), text_chunks(scene, "overview"));
+        const Image overview = painter.overview();
+        write_png(images + "/" + run_id + ".png", overview, text_chunks(scene, "overview"));
         tm.overview_s = since(t0);
 
         const bool want_frames = opt.frames && opt.frame_interval > 0, want_gif = opt.gif && opt.frame_interval > 0;
@@ -93,7 +94,8 @@ bool render_run(const std::string& results_dir, const std::string& run_id, const
                 tm.frames_s += since(t0);
                 t0 = Clock::now();
                 if (want_gif) {
-                    if (!gif) gif = std::make_unique<GifWriter>(images + "/" + run_id + ".gif", f.width, f.height);
+                    // The overview has every colour the frames use: the GIF's palette comes from it.
+                    if (!gif) gif = std::make_unique<GifWriter>(images + "/" + run_id + ".gif", f.width, f.height, overview);
                     gif->add(f, i + 1 == ts.size() ? 250 : delay);  // linger on the end
                 }
                 tm.gif_s += since(t0);
