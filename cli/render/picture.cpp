@@ -328,7 +328,8 @@ Image ClimbPainter::draw(const View& v) {
         const double r = stability_radius(h.stability) * hs;
         const double rin = r + (1.5 + 3.4 * n) * u, rout = rin + 2.6 * u;
         gl.ring(S(c), rin * k, (rout + (use.active ? 1.5 * u : 0)) * k, limb_color(use.limb));
-        if (v.frame) continue;
+        // Frames are small, and on a crowded wall the times would cover the ids (the timeline has them).
+        if (v.frame || !label_all) continue;
         // The time it was first grasped, right of the hold, stacked when several limbs used it.
         const int lines = rings_on[h.id], line = line_on[h.id]++;
         const double rx = r + (1.5 + 3.4 * lines) * u + 1.5 * u, lh = fs(10) * 1.05;

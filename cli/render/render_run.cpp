@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <system_error>
@@ -55,6 +56,8 @@ bool render_run(const std::string& results_dir, const std::string& run_id, const
         auto t0 = Clock::now();
         const Scene scene = load_scene(results_dir, run_id, opt.robots_dir);
         tm.load_s = since(t0);
+        // Not an error (the joints are drawn as dots), but worth saying once per run.
+        if (!scene.robot_note.empty()) std::fprintf(stderr, "climb render: %s: %s\n", run_id.c_str(), scene.robot_note.c_str());
 
         const std::string images = results_dir + "/images";
         fs::create_directories(images);
