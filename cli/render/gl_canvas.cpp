@@ -174,7 +174,17 @@ void GlCanvas::polyline(const std::vector<Vec2>& pts, double w, Rgba c) {
     color(c);
     glBegin(GL_TRIANGLES);
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) emit_segment(pts[i], pts[i + 1], w);
-    for (const Vec2& p : pts) emit_disc(p, w / 2);
+    // Round joins only where the line turns (over ~10 degrees) and at the ends: on a smooth
+    // path the quads already meet, and discs at every vertex were most of a frame's triangles.
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (i > 0 && i + 1 < pts.size()) {
+            const double ax = pts[i].x - pts[i - 1].x, ay = pts[i].y - pts[i - 1].y;
+            const double bx = pts[i + 1].x - pts[i].x, by = pts[i + 1].y - pts[i].y;
+            const double na = std::hypot(ax, ay), nb = std::hypot(bx, by);
+            if (na > 0 && nb > 0 && (ax * bx + ay * by) / (na * nb) > 0.985) continue;
+        }
+        emit_disc(pts[i], w / 2);
+    }
     glEnd();
 }
 

@@ -481,8 +481,13 @@ Image ClimbPainter::draw(const View& v) {
             text(tx0 - 4 * u, hy1, "0", fs(10), kMutedText, 1, 1);
             text(tx0 - 4 * u, ty0, fixed(hmax, 1), fs(10), kMutedText, 1, 0);
             std::vector<Vec2> curve;
-            for (std::size_t i = 0; i <= i_now; ++i)
-                if (!s.trace[i].joints.empty()) curve.push_back(S({TX(s.trace[i].t), HY(s.trace[i].joints[0].y)}));
+            for (std::size_t i = 0; i <= i_now; ++i) {
+                if (s.trace[i].joints.empty()) continue;
+                const Vec2 q = S({TX(s.trace[i].t), HY(s.trace[i].joints[0].y)});
+                // Under a pixel from the last point kept: the same curve, fewer triangles.
+                if (!curve.empty() && i != i_now && std::hypot(q.x - curve.back().x, q.y - curve.back().y) < 1.0 * k) continue;
+                curve.push_back(q);
+            }
             gl.polyline(curve, 1.8 * u * k, faded(kBodyColor, 0.75));
             if (s.climbed && s.climb_time <= t_now + 1e-9) {
                 gl.disc(S({TX(s.climb_time), HY(s.goal_height)}), 4 * u * k, kGoalColor);
