@@ -31,8 +31,12 @@ add_custom_target(climb_git_revision
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_revision.h
   COMMENT "git revision for meta.json")
 
+# CSV alone (the renderer and the reports read results with it, without the solver).
+add_library(climb_csv STATIC csv.cpp)
+target_include_directories(climb_csv PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CSV_INCLUDE_DIR})
+target_link_libraries(climb_csv PRIVATE ${CSV_LIBRARY})
+
 add_library(climb_cli STATIC
-  csv.cpp
   parameters.cpp
   run_spec.cpp
   run_climb.cpp
@@ -42,11 +46,12 @@ add_library(climb_cli STATIC
   sweep_runner.cpp
   meta.cpp)
 add_dependencies(climb_cli climb_git_revision)
-target_include_directories(climb_cli PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CSV_INCLUDE_DIR})
-target_link_libraries(climb_cli PUBLIC climb_walls climb_solver fmt::fmt nlohmann_json::nlohmann_json
-                      PRIVATE ${CSV_LIBRARY} PkgConfig::XXHASH Threads::Threads)
+target_include_directories(climb_cli PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(climb_cli PUBLIC climb_walls climb_solver climb_csv fmt::fmt nlohmann_json::nlohmann_json
+                      PRIVATE PkgConfig::XXHASH Threads::Threads)
 
 add_executable(climb main.cpp)
 target_include_directories(climb PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(climb PRIVATE climb_cli)
+# Climb images (OSMesa): its own library, reading only results folders.
 add_subdirectory(render)
+target_link_libraries(climb PRIVATE climb_cli climb_render)

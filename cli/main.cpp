@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -17,6 +18,8 @@
 #include "build_info.h"
 #include "cli/meta.h"
 #include "cli/parameters.h"
+#include "cli/render/render_command.h"
+#include "cli/render/render_run.h"
 #include "cli/results.h"
 #include "cli/run_climb.h"
 #include "cli/sweep_file.h"
@@ -91,7 +94,7 @@ void print_summary(const RunRecord& r) {
 
 int run_command(const std::string& wall_file, const std::string& robot, const std::string& solver,
                 const std::string& integrator, const std::vector<std::string>& sets, unsigned seed, const std::string& out,
-                bool trace, bool resume, bool force) {
+                bool trace, bool images, bool resume, bool force) {
     RunSpec spec;
     try {
         spec.wall = std::make_shared<const climb::walls::Wall>(climb::walls::load_wall(wall_file));
@@ -101,7 +104,7 @@ int run_command(const std::string& wall_file, const std::string& robot, const st
         spec.solver = solver;
         spec.integrator = integrator;
         spec.seed = seed;
-        spec.trace = trace;
+        spec.trace = trace || images;  // pictures are drawn from the trace
         for (const std::string& s : sets) {
             auto [k, v] = split_assignment(s);
             spec.parameters[k] = v;
@@ -121,6 +124,15 @@ int run_command(const std::string& wall_file, const std::string& robot, const st
         MetaInfo meta{"run", "", "", utc_now(), "", 1, nullptr, ""};
         const RunRecord r = run_climb(spec);
         results.write(r);
+        // After the row: a renderer failure is reported and loses nothing.
+        bool render_failed = false;
+        if (images && r.status != "error") {
+            std::string err;
+            if (!climb::render::render_run(out, r.spec.run_id, {}, &err)) {
+                std::fprintf(stderr, "climb run: images: %s\n", err.c_str());
+                render_failed = true;
+            }
+        }
         SweepSummary sum;
         sum.total = sum.finished = 1;
         sum.climbed = r.status == "climbed";
@@ -133,14 +145,17 @@ int run_command(const std::string& wall_file, const std::string& robot, const st
         results.write_meta(meta_json(meta));
         print_summary(r);
         std::printf("results: %s/runs.csv (run %s)\n", out.c_str(), r.spec.run_id.c_str());
-        return r.status == "error" ? kRunErrors : kOk;
+        if (images && !render_failed && r.status != "error")
+            std::printf("image: %s/images/%s.png\n", out.c_str(), r.spec.run_id.c_str());
+        return r.status == "error" || render_failed ? kRunErrors : kOk;
     } catch (const ResultsError& e) {
         std::fprintf(stderr, "climb run: %s\n", e.what());
         return kBadInput;
     }
 }
 
-int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool resume, bool force, bool trace) {
+int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool resume, bool force, bool trace,
+                  bool images) {
     const bool bundled = sweep_path.empty();
     if (bundled) sweep_path = std::string(CLIMB_SOURCE_DIR) + "/sweeps/default.yaml";
     std::vector<RunSpec> runs;
@@ -152,7 +167,7 @@ int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool
         std::fprintf(stderr, "climb sweep: %s\n", e.what());
         return kBadInput;
     }
-    for (RunSpec& r : runs) r.trace = trace;
+    for (RunSpec& r : runs) r.trace = trace || images;  // pictures are drawn from the trace
     if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     try {
         const std::string previous = resume && fs::exists(out + "/meta.json") ? read_text(out + "/meta.json") : "";
@@ -165,7 +180,19 @@ int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool
                      results.done().size(), jobs, out.c_str());
         std::signal(SIGINT, on_interrupt);
         std::signal(SIGTERM, on_interrupt);
-        const SweepSummary sum = run_sweep(runs, jobs, results, g_stop);
+        // Images as runs finish, on a thread of their own (a run's files are all
+        // written when on_record sees it); failures are reported, rows stay.
+        std::optional<climb::render::RenderQueue> pictures;
+        if (images) pictures.emplace(out, climb::render::RenderOptions{}, 1);
+        const SweepSummary sum = run_sweep(runs, jobs, results, g_stop, [&](const RunRecord& rec) {
+            if (pictures && rec.status != "error") pictures->submit(rec.spec.run_id);
+        });
+        int render_failures = 0;
+        if (pictures)
+            for (const std::string& f : pictures->finish()) {
+                std::fprintf(stderr, "climb sweep: images: %s\n", f.c_str());
+                ++render_failures;
+            }
         std::signal(SIGINT, SIG_DFL);
         std::signal(SIGTERM, SIG_DFL);
         meta.end_time = utc_now();
@@ -175,9 +202,10 @@ int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool
                     sum.finished - sum.climbed - sum.errors, sum.errors,
                     sum.skipped ? fmt::format(" ({} done before, skipped)", sum.skipped).c_str() : "",
                     sum.interrupted ? "; interrupted: --resume runs the rest" : "");
-        std::printf("results: %s (runs.csv, grasps.csv, solve_times/, meta.json)\n", out.c_str());
+        std::printf("results: %s (runs.csv, grasps.csv, solve_times/, meta.json%s)\n", out.c_str(),
+                    images ? ", images/" : "");
         if (sum.interrupted) return kInterrupted;
-        return sum.errors ? kRunErrors : kOk;
+        return sum.errors || render_failures ? kRunErrors : kOk;
     } catch (const ResultsError& e) {
         std::fprintf(stderr, "climb sweep: %s\n", e.what());
         return kBadInput;
@@ -237,26 +265,30 @@ int main(int argc, char** argv) {
     run->add_option("--seed", seed, "seed (start_perturbation)")->capture_default_str();
     run->add_option("--out", out, "results folder")->required();
     run->add_flag("--trace", trace, "also write trace/<run id>.csv");
+    bool images = false;
+    run->add_flag("--images", images, "also render images/<run id>.png, frames and GIF (implies --trace)");
     run->add_flag("--resume", resume, "add to a folder that has results");
     run->add_flag("--force", force, "start again in a folder that has results (moving them to previous-<time>/)");
     run->footer(parameter_help());
-    run->callback([&] { exit_code = run_command(wall, robot, solver, integrator, sets, seed, out, trace, resume, force); });
+    run->callback([&] { exit_code = run_command(wall, robot, solver, integrator, sets, seed, out, trace, images, resume, force); });
 
     auto* sweep = app.add_subcommand("sweep", "every run of a sweep file (default: the bundled sweeps/default.yaml)");
     std::string sweep_file, sweep_out;
     int jobs = 0;
-    bool sweep_resume = false, sweep_force = false, sweep_trace = false;
+    bool sweep_resume = false, sweep_force = false, sweep_trace = false, sweep_images = false;
     sweep->add_option("SWEEP", sweep_file, "sweep file (YAML)");
     sweep->add_option("--out", sweep_out, "results folder")->required();
     sweep->add_option("-j,--jobs", jobs, "runs in parallel (default: the cores)");
     sweep->add_flag("--resume", sweep_resume, "skip the runs already in the folder's runs.csv");
     sweep->add_flag("--force", sweep_force, "start again (moving earlier results to previous-<time>/)");
     sweep->add_flag("--trace", sweep_trace, "also write trace/<run id>.csv for every run");
-    sweep->callback([&] { exit_code = sweep_command(sweep_file, sweep_out, jobs, sweep_resume, sweep_force, sweep_trace); });
+    sweep->add_flag("--images", sweep_images, "also render every run's images as it finishes (implies --trace)");
+    sweep->callback([&] { exit_code = sweep_command(sweep_file, sweep_out, jobs, sweep_resume, sweep_force, sweep_trace, sweep_images); });
 
     app.add_subcommand("solvers", "the optimisers, with versions")->callback([&] { exit_code = solvers_command(); });
     app.add_subcommand("robots", "the generated robots")->callback([&] { exit_code = robots_command(); });
     climb::walls::add_walls_command(app, &exit_code);
+    climb::render::add_render_command(app, &exit_code);
     app.footer("exit codes: 0 every run done (climbed or not), 2 bad input, 3 some runs errored, 130 interrupted");
 
     try {

@@ -74,7 +74,7 @@ void cut_partial_line(const std::string& path, const CsvFile& f, std::vector<std
     notes.push_back(fmt::format("{}: its last line was cut short; moved to {}", path, side));
 }
 
-const std::vector<std::string> kResultFiles = {"runs.csv", "grasps.csv", "meta.json", "solve_times", "trace", "walls"};
+const std::vector<std::string> kResultFiles = {"runs.csv", "grasps.csv", "meta.json", "solve_times", "trace", "walls", "images"};
 
 }  // namespace
 

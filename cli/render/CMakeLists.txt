@@ -5,11 +5,6 @@ find_package(Freetype REQUIRED)   # libfreetype-dev
 find_package(GIF REQUIRED)        # libgif-dev
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # libosmesa6-dev (Mesa, llvmpipe)
 
-# The CSV reader alone (cli/csv.cpp), so rendering does not link the solver through climb_cli.
-add_library(climb_render_csv STATIC ../csv.cpp)
-target_include_directories(climb_render_csv PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CSV_INCLUDE_DIR})
-target_link_libraries(climb_render_csv PRIVATE ${CSV_LIBRARY})
-
 add_library(climb_render STATIC
   image.cpp
   scene.cpp
@@ -25,8 +20,6 @@ target_include_directories(climb_render PUBLIC ${PROJECT_SOURCE_DIR})
 # The robot files (link parents) are read from the source tree's codegen/robots.
 target_compile_definitions(climb_render PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(climb_render PUBLIC climb_walls
-                      PRIVATE climb_render_csv PkgConfig::OSMESA PNG::PNG Freetype::Freetype GIF::GIF yaml-cpp
+                      PRIVATE climb_csv PkgConfig::OSMESA PNG::PNG Freetype::Freetype GIF::GIF yaml-cpp
                               CLI11::CLI11 Threads::Threads)
 
-add_executable(climb-render render_main.cpp)
-target_link_libraries(climb-render PRIVATE climb_render CLI11::CLI11)
