@@ -36,6 +36,8 @@ add_subdirectory(codegen)
 add_subdirectory(solver)
 # Wall files and the `climb` command's pieces.
 add_subdirectory(cli)
+# report.html and `climb compare`: read only results folders.
+add_subdirectory(reports)
 # The hand-written Eigen model: ground truth for the tests, the competitor in benchmarks.
 add_subdirectory(tests/reference)
 add_subdirectory(codegen/bench)

@@ -56,3 +56,13 @@ target_compile_definitions(climb_cli_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_S
 target_link_libraries(climb_cli_tests PRIVATE climb_cli GTest::gtest GTest::gtest_main)
 add_dependencies(climb_cli_tests climb)
 gtest_discover_tests(climb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Reports and `climb compare`: the statistics, then both commands on results folders made
+# by the built `climb` binary. libxml2's HTML parser checks the HTML they write.
+find_package(LibXml2 REQUIRED)
+add_executable(climb_reports_tests test_mann_whitney.cpp test_compare.cpp test_reports.cpp)
+target_compile_definitions(climb_reports_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           CLIMB_BINARY="$<TARGET_FILE:climb>")
+target_link_libraries(climb_reports_tests PRIVATE climb_reports LibXml2::LibXml2 GTest::gtest GTest::gtest_main)
+add_dependencies(climb_reports_tests climb)
+gtest_discover_tests(climb_reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
