@@ -51,7 +51,7 @@ caption { caption-side: bottom; text-align: left; color: #555; font-size: .9em; 
 th, td { border: 1px solid #d0d0d0; padding: .3em .55em; vertical-align: top; text-align: left; }
 th { background: #f2f2f4; position: sticky; top: 0; }
 tr:nth-child(even) td { background: #fafafa; }
-td.best { background: #d9f2d9 !important; font-weight: 600; }
+td.best { background: #cdeccd !important; }
 td.good { background: #e3f4e3 !important; }
 td.bad { background: #fadbd8 !important; font-weight: 600; }
 td.changed { background: #fff3cd !important; }

@@ -114,7 +114,7 @@ void legend(plstream& pls, const std::vector<LegendEntry>& entries) {
     }
     std::vector<PLINT> text_colours(n, kBlack);
     PLFLT w = 0, h = 0;
-    pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE | PL_POSITION_TOP,
+    pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE,
                0.02, 0.0, 0.06, 0, kBlack, 1, 0, 0, static_cast<PLINT>(n), opt.data(), 0.8, 0.75, 1.8, 0.0,
                text_colours.data(), texts.data(), colours.data(), box_patterns.data(), box_scales.data(), box_widths.data(),
                colours.data(), styles.data(), widths.data(), colours.data(), sym_scales.data(), sym_numbers.data(),
@@ -123,7 +123,7 @@ void legend(plstream& pls, const std::vector<LegendEntry>& entries) {
 
 void xy_plot(const std::string& path, const XYPlot& p, bool points) {
     auto pls = open_svg(path, 900, 420);
-    pls->vpor(0.08, 0.70, 0.13, 0.9);
+    pls->vpor(0.08, 0.66, 0.13, 0.9);
     Range x, y;
     for (const Series& s : p.series) {
         for (double v : s.x) x.add(v);
@@ -186,7 +186,7 @@ BoxStats box_stats(std::string label, const std::vector<double>& s) {
 void plot_boxes(const std::string& path, const std::string& title, const std::string& y_label,
                 const std::vector<BoxStats>& boxes) {
     auto pls = open_svg(path, 900, 460);
-    pls->vpor(0.09, 0.70, 0.32, 0.9);
+    pls->vpor(0.09, 0.66, 0.22, 0.9);
     // Solve times span decades: a log axis (PLplot's "l" option labels 10^k).
     auto lg = [](double v) { return std::log10(std::max(v, 1e-6)); };
     Range y;
@@ -202,7 +202,7 @@ void plot_boxes(const std::string& path, const std::string& title, const std::st
     pls->box("", 0, 0, "g", 0, 0);
     pls->col0(kBlack);
     pls->width(1);
-    pls->box("bc", 0, 0, "bcnstlv", 0, 0);
+    pls->box("bc", 0, 0, "bcfnstlv", 0, 0);  // f: 0.1, 1, 10 rather than 10^k
     pls->lab("", pl_text(y_label).c_str(), pl_text(title).c_str());
     for (std::size_t i = 0; i < boxes.size(); ++i) {
         const BoxStats& b = boxes[i];
@@ -243,7 +243,7 @@ void plot_gantt(const std::string& path, const std::string& title, const std::ve
                 const std::string& marker_label) {
     const int n = std::max<int>(1, static_cast<int>(lanes.size()));
     auto pls = open_svg(path, 900, 120 + 34 * n);
-    pls->vpor(0.11, 0.78, 0.22, 0.85);
+    pls->vpor(0.11, 0.76, 0.22, 0.85);
     Range x, y;
     x.lo = 0;
     x.hi = t_end > 0 ? t_end : 1;
@@ -256,9 +256,8 @@ void plot_gantt(const std::string& path, const std::string& title, const std::ve
         pls->col0(kBlack);
         pls->mtex("lv", 0.8, yc / n, 1.0, k < static_cast<int>(lanes.size()) ? pl_text(lanes[k]).c_str() : "");
     }
-    pls->schr(0, 0.6);
-    std::vector<LegendEntry> entries;
-    for (int k = 0; k < static_cast<int>(lanes.size()); ++k) entries.push_back({lanes[k], series_colour(k), LegendEntry::Box, 1, ""});
+    pls->schr(0, 0.75);
+    std::vector<LegendEntry> entries;  // the lanes are labelled: the legend says what bars and lines are
     for (const GanttBar& b : bars) {
         if (b.lane < 0 || b.lane >= n) continue;
         const double y0 = n - b.lane - 0.85, y1 = n - b.lane - 0.15;
@@ -272,7 +271,7 @@ void plot_gantt(const std::string& path, const std::string& title, const std::ve
         const PLFLT oy[] = {y0, y0, y1, y1, y0};
         pls->line(5, ox, oy);
         pls->col0(kBlack);
-        pls->ptex((b.start + x1) / 2, (y0 + y1) / 2 - 0.1, 1, 0, 0.5, pl_text(b.label).c_str());
+        pls->ptex((b.start + x1) / 2, (y0 + y1) / 2 - 0.04, 1, 0, 0.5, pl_text(b.label).c_str());
     }
     pls->schr(0, 0.85);
     if (marker) {
@@ -284,7 +283,8 @@ void plot_gantt(const std::string& path, const std::string& title, const std::ve
         pls->width(1);
         entries.push_back({marker_label, kBlack, LegendEntry::Line, 2, ""});
     }
-    entries.push_back({"bar: grasp, label: hold id", kBlack, LegendEntry::None, 1, ""});
+    entries.push_back({"bar: a grasp", kBlack, LegendEntry::None, 1, ""});
+    entries.push_back({"in it: the hold id", kBlack, LegendEntry::None, 1, ""});
     legend(*pls, entries);
 }
 

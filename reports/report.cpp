@@ -33,12 +33,6 @@ void write_file(const std::string& path, const std::string& text) {
     if (!out) throw ResultsReadError(path + ": cannot write");
 }
 
-std::string join_ints(const std::vector<int>& v) {
-    std::string s;
-    for (int x : v) s += (s.empty() ? "" : " ") + std::to_string(x);
-    return s;
-}
-
 struct WallRow {
     std::string key;  // wall name, or name + hash when a name has several hashes
     std::string hash;
@@ -304,7 +298,7 @@ ReportFiles write_report(const ReportOptions& opt) {
             figs.push_back({add_svg(name), r.run_id + ": " + (r.climbed ? fmt::format("climbed in {:.2f} s", *r.climb_time_s)
                                                                         : fmt::format("not climbed, best {:.2f} m", r.best_height_m)) +
                                                (r.has_grasp_rows ? "" : " (no grasps.csv: no timeline)"),
-                            720});
+                            900});
             // Anchor for the runs table's link: a heading would clutter; an empty paragraph with an id.
         }
         for (std::size_t f = 0; f < figs.size(); ++f) {

@@ -17,9 +17,13 @@ packages=(
   libfmt-dev               # formatting
   nlohmann-json3-dev       # meta.json
   libcsv-dev               # CSV results (quoting writer, parser for --resume and reports)
+  libplplot-dev            # report plots (PLplot's C++ binding, its built-in svg device)
+  libxml2-dev              # tests: libxml2's HTML parser checks report.html and compare.html
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev         # benchmark programs
 )
+# Not installed here, used by hand while writing the reports: chromium (headless
+# screenshots of report.html), python3-scipy (reference values of the Mann-Whitney test).
 
 missing=()
 for p in "${packages[@]}"; do

@@ -40,7 +40,7 @@ int run_cli(std::vector<std::string> args) {
 
 TEST(Report, SmallSweepWithTracesAndAnImage) {
     const std::string dir = copy_folder(small_sweep(), "report_small");
-    const std::vector<Run> runs = read_results(dir).runs;
+    const std::vector<climb::reports::Run> runs = read_results(dir).runs;
     write_dummy_png(dir + "/images/" + runs[1].run_id + ".png");
     const ReportFiles f = write_report({dir, ""});
     EXPECT_EQ(f.html, dir + "/report.html");
@@ -57,7 +57,7 @@ TEST(Report, SmallSweepWithTracesAndAnImage) {
     EXPECT_NE(std::find(h.links.begin(), h.links.end(), "images/" + runs[1].run_id + ".png"), h.links.end());
     const std::string html = slurp(f.html);
     for (const char* s : {"Summary: walls by solvers", "Hold choice", "Waist height against time", "Solve-time distributions",
-                          "climb time against hold count", "class=\"best\""})
+                          "Climb time against wall features", "class=\"best\""})
         EXPECT_NE(html.find(s), std::string::npos) << s;
     const std::string md = slurp(f.md);
     EXPECT_NE(md.find("| wall | holds | mean stability | rti | sqp |"), std::string::npos) << md.substr(0, 2000);
