@@ -9,7 +9,9 @@
 #   bench_codegen.json  the same, machine-readable (Google Benchmark's format)
 #   bench_solvers.txt   per-update solve times of every optimiser over closed-loop climbs
 #   bench_solvers.csv   the same rows as CSV
-# Images and the report join here as they land.
+#   sweep/report.html   the report on the sweep (and report.md, report/ with its plots)
+#   sweep/compare.html  when an earlier sweep is in sweep/previous-<time>/: the newest
+#                       one against this one (and compare.md; README "Reports and compare")
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="$(realpath -m "${1:-$root/out}")"
@@ -40,7 +42,19 @@ cp "$build"/generated/*.c "$build"/generated/*.h "$out/generated/"
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_out="$out/bench_codegen.json" --benchmark_out_format=json | tee "$out/bench_codegen.txt"
 "$build/solver/bench/climb-bench-solvers" --repetitions 3 --csv "$out/bench_solvers.csv" | tee "$out/bench_solvers.txt"
-echo "main job: results in $out (the sweep's in $out/sweep/runs.csv)" >&2
+# Against the newest earlier sweep, if any: informative here (a nightly job that should
+# fail on a regression runs `climb compare` itself and checks its exit code, 1).
+previous="$(ls -d "$out/sweep"/previous-* 2>/dev/null | sort | tail -n 1 || true)"
+if [ -n "$previous" ] && [ -e "$previous/runs.csv" ]; then
+  set +e
+  "$build/cli/climb" compare "$previous" "$out/sweep"
+  compare_status=$?
+  set -e
+  if [ "$compare_status" -eq 1 ]; then echo "main job: regressions against $previous (see $out/sweep/compare.html)" >&2; fi
+fi
+# Last, the report: what a reader opens first.
+"$build/cli/climb" report "$out/sweep"
+echo "main job: results in $out (the sweep's in $out/sweep/runs.csv; open $out/sweep/report.html)" >&2
 if [ "$sweep_status" -eq 3 ]; then
   echo "main job: some runs of the sweep errored (status = error in runs.csv)" >&2
   exit 3
