@@ -247,6 +247,10 @@ std::vector<std::string> write_compare(const Comparison& c, const CompareOptions
         o.holds_fail ? "; a changed hold choice (--holds-fail)" : " (a changed hold choice is reported, not a regression)",
         o.missing_fail ? "; a run on one side only (--missing-fail)" : "")));
 
+    // Each run links to its row in the candidate's report, when there is one.
+    const fs::path cand_report = fs::path(o.candidate_dir) / "report.html";
+    const std::string report_href =
+        fs::exists(cand_report) ? fs::relative(fs::absolute(cand_report), fs::absolute(out_dir)).generic_string() : "";
     const std::vector<std::string> header = {"run", "wall", "solver", "climbed", "climb time (s)", "change", "holds: edit distance",
                                              "first parting", "solve median", "solve p95", "U test p", "verdict"};
     auto row_of = [&](const RunComparison& r) {
@@ -264,7 +268,8 @@ std::vector<std::string> write_compare(const Comparison& c, const CompareOptions
         const bool solves_slower = std::any_of(r.regressions.begin(), r.regressions.end(), [](const std::string& s) { return s.rfind("solves slower", 0) == 0; });
         auto t = [](const Run& x) { return x.climb_time_s ? fmt::format("{:.2f}", *x.climb_time_s) : std::string("—"); };
         return std::vector<Cell>{
-            Cell(code(b.run_id) + (r.matched_by == "run id" ? Text{} : plain(" (matched by columns; baseline " + a.run_id + ")"))),
+            Cell((report_href.empty() ? code(b.run_id) : Text{Span{b.run_id, Span::Style::Code, report_href + "#run-" + anchor(b.run_id), ""}}) +
+                 (r.matched_by == "run id" ? Text{} : plain(" (matched by columns; baseline " + a.run_id + ")"))),
             Cell(b.wall), Cell(r.label),
             Cell(std::string(a.climbed ? "yes" : "no") + " → " + (b.climbed ? "yes" : "no"), flip ? (b.climbed ? "good" : "bad") : ""),
             Cell(t(a) + " → " + t(b)),

@@ -70,7 +70,7 @@ struct Document {
 
 // One HTML file: doctype, inline style, escaped text; images by relative path.
 std::string to_html(const Document& doc);
-// GitHub-flavoured Markdown: pipe tables, bold for "best"/"bad" cells.
+// GitHub-flavoured Markdown: pipe tables, tones as coloured squares, anchors as <a id>.
 std::string to_markdown(const Document& doc);
 
 // "grid-rti-519626fe" -> "grid-rti-519626fe" made safe as an HTML id / file name.

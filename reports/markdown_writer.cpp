@@ -1,5 +1,5 @@
 // The Markdown writer (GitHub-flavoured): the same document for terminals, diffs and
-// issue comments. Tones become bold (best, bad) or italics (changed).
+// issue comments. Tones become coloured squares (best green, bad red, changed yellow).
 #include <string>
 
 #include "reports/document.h"
@@ -40,6 +40,7 @@ std::string text_md(const Text& t) {
             }
         }
         if (!s.href.empty()) inner = "[" + inner + "](" + s.href + ")";
+        if (!s.id.empty()) inner = "<a id=\"" + s.id + "\"></a>" + inner;
         o += inner;
     }
     return o;
@@ -52,6 +53,7 @@ std::string to_markdown(const Document& doc) {
     for (const Block& b : doc.blocks) {
         switch (b.kind) {
             case Block::Kind::Heading:
+                if (!b.id.empty()) o += "<a id=\"" + b.id + "\"></a>\n\n";
                 o += std::string(static_cast<std::size_t>(b.level), '#') + " " + text_md(b.text) + "\n\n";
                 break;
             case Block::Kind::Paragraph: o += text_md(b.text) + "\n\n"; break;
@@ -66,8 +68,10 @@ std::string to_markdown(const Document& doc) {
                     o += "|";
                     for (const Cell& c : row) {
                         std::string t = text_md(c.text);
-                        if (!t.empty() && (c.tone == "best" || c.tone == "bad")) t = "**" + t + "**";
-                        if (!t.empty() && c.tone == "changed") t = "_" + t + "_";
+                        // Marks rather than emphasis: cells may hold bold spans already.
+                        if (!t.empty() && c.tone == "best") t = "🟩 " + t;
+                        if (!t.empty() && c.tone == "bad") t = "🟥 " + t;
+                        if (!t.empty() && c.tone == "changed") t = "🟨 " + t;
                         o += " " + t + " |";
                     }
                     o += "\n";

@@ -183,52 +183,53 @@ BoxStats box_stats(std::string label, const std::vector<double>& s) {
     return b;
 }
 
-void plot_boxes(const std::string& path, const std::string& title, const std::string& y_label,
+void plot_boxes(const std::string& path, const std::string& title, const std::string& x_label,
                 const std::vector<BoxStats>& boxes) {
-    auto pls = open_svg(path, 900, 460);
-    pls->vpor(0.09, 0.66, 0.22, 0.9);
-    // Solve times span decades: a log axis (PLplot's "l" option labels 10^k).
+    // Horizontal boxes: configuration names ("rti start_perturbation=0.001") read on the left.
+    const int n = std::max<int>(1, static_cast<int>(boxes.size()));
+    auto pls = open_svg(path, 900, 130 + 42 * n);
+    pls->vpor(0.27, 0.66, 0.2, 0.86);
+    // Solve times span decades: a log axis ("l"; "f" labels 0.1, 1, 10 rather than 10^k).
     auto lg = [](double v) { return std::log10(std::max(v, 1e-6)); };
-    Range y;
-    for (const BoxStats& b : boxes)
-        if (b.n) y.add(lg(b.p05)), y.add(lg(b.max));
-    y.pad(0.05);
     Range x;
-    x.lo = 0.4;
-    x.hi = static_cast<double>(boxes.size()) + 0.6;
+    for (const BoxStats& b : boxes)
+        if (b.n) x.add(lg(b.p05)), x.add(lg(b.max));
+    x.pad(0.05);
+    Range y;
+    y.lo = 0.4;
+    y.hi = n + 0.6;
     pls->wind(x.lo, x.hi, y.lo, y.hi);
     pls->col0(kGrey);
     pls->width(0.5);
-    pls->box("", 0, 0, "g", 0, 0);
+    pls->box("g", 0, 0, "", 0, 0);
     pls->col0(kBlack);
     pls->width(1);
-    pls->box("bc", 0, 0, "bcfnstlv", 0, 0);  // f: 0.1, 1, 10 rather than 10^k
-    pls->lab("", pl_text(y_label).c_str(), pl_text(title).c_str());
+    pls->box("bcfnstl", 0, 0, "bc", 0, 0);
+    pls->lab(pl_text(x_label).c_str(), "", pl_text(title).c_str());
     for (std::size_t i = 0; i < boxes.size(); ++i) {
         const BoxStats& b = boxes[i];
-        const double xc = static_cast<double>(i + 1), hw = 0.3;
-        const double pos = (xc - x.lo) / (x.hi - x.lo);
+        const double yc = n - static_cast<double>(i), hh = 0.3;  // first box on top
         pls->col0(kBlack);
-        pls->mtex("bv", 0.6, pos, 1.0, pl_text(b.label).c_str());
+        pls->mtex("lv", 0.8, (yc - y.lo) / (y.hi - y.lo), 1.0, pl_text(b.label).c_str());
         if (!b.n) continue;
         const int c = series_colour(i);
-        const PLFLT bx[] = {xc - hw, xc + hw, xc + hw, xc - hw};
-        const PLFLT by[] = {lg(b.q1), lg(b.q1), lg(b.q3), lg(b.q3)};
+        const PLFLT bx[] = {lg(b.q1), lg(b.q3), lg(b.q3), lg(b.q1)};
+        const PLFLT by[] = {yc - hh, yc - hh, yc + hh, yc + hh};
         pls->col0(kLight);
         pls->fill(4, bx, by);
         pls->col0(c);
         pls->width(1.5);
-        const PLFLT ox[] = {xc - hw, xc + hw, xc + hw, xc - hw, xc - hw};
-        const PLFLT oy[] = {lg(b.q1), lg(b.q1), lg(b.q3), lg(b.q3), lg(b.q1)};
+        const PLFLT ox[] = {lg(b.q1), lg(b.q3), lg(b.q3), lg(b.q1), lg(b.q1)};
+        const PLFLT oy[] = {yc - hh, yc - hh, yc + hh, yc + hh, yc - hh};
         pls->line(5, ox, oy);
         pls->width(3);
-        pls->join(xc - hw, lg(b.median), xc + hw, lg(b.median));
+        pls->join(lg(b.median), yc - hh, lg(b.median), yc + hh);
         pls->width(1.2);
-        pls->join(xc, lg(b.q3), xc, lg(b.p95));
-        pls->join(xc, lg(b.q1), xc, lg(b.p05));
-        pls->join(xc - hw / 2, lg(b.p95), xc + hw / 2, lg(b.p95));
-        pls->join(xc - hw / 2, lg(b.p05), xc + hw / 2, lg(b.p05));
-        const PLFLT mx[] = {xc}, my[] = {lg(b.max)};
+        pls->join(lg(b.q3), yc, lg(b.p95), yc);
+        pls->join(lg(b.q1), yc, lg(b.p05), yc);
+        pls->join(lg(b.p95), yc - hh / 2, lg(b.p95), yc + hh / 2);
+        pls->join(lg(b.p05), yc - hh / 2, lg(b.p05), yc + hh / 2);
+        const PLFLT mx[] = {lg(b.max)}, my[] = {yc};
         pls->string(1, mx, my, "×");
         pls->width(1);
     }

@@ -32,9 +32,9 @@ struct BoxStats {
 };
 BoxStats box_stats(std::string label, const std::vector<double>& sample);
 
-// Box plot on a log axis (solve times): box the quartiles, bar the median,
-// whiskers the 5th and 95th percentiles, a cross the maximum.
-void plot_boxes(const std::string& svg_path, const std::string& title, const std::string& y_label,
+// Horizontal box plot on a log axis (solve times): box the quartiles, bar the median,
+// whiskers the 5th and 95th percentiles, a cross the maximum; one row per box.
+void plot_boxes(const std::string& svg_path, const std::string& title, const std::string& x_label,
                 const std::vector<BoxStats>& boxes);
 
 struct GanttBar {

@@ -25,6 +25,8 @@ std::string meta_str(const nlohmann::json& meta, const char* key) {
     return it->is_string() ? it->get<std::string>() : it->dump();
 }
 
+std::string rt(double v) { return v >= 10 ? fmt::format("{:.0f}", v) : fmt::format("{:.2g}", v); }
+
 std::string ms(double v) { return v >= 10 ? fmt::format("{:.1f}", v) : v >= 1 ? fmt::format("{:.2f}", v) : fmt::format("{:.3f}", v); }
 
 void write_file(const std::string& path, const std::string& text) {
@@ -198,7 +200,7 @@ ReportFiles write_report(const ReportOptions& opt) {
                 if (any_climbed ? (!a.times.empty() && median(a.times) == best_time) : h == best_height) tone = "best";
                 else if (!a.climbed) tone = "fail";
                 const double med = median(a.medians);
-                const std::string timing = fmt::format("solve {} / {} ms, RT {:.0f}×", ms(med), ms(median(a.p95s)), median(a.rts));
+                const std::string timing = fmt::format("solve {} / {} ms, RT {}×", ms(med), ms(median(a.p95s)), rt(median(a.rts)));
                 t = t + line_break() + (med == best_median ? bold(timing) : plain(timing));
                 row.emplace_back(t, tone);
             }
@@ -225,6 +227,9 @@ ReportFiles write_report(const ReportOptions& opt) {
                 files.images.push_back((fs::path(res.dir) / image).string());
             }
             Text links = link("holds", "#timeline-" + anchor(r.run_id));
+            // The animation beside the image, when the renderer made one.
+            const std::string animation = "images/" + r.run_id + ".gif";
+            if (fs::exists(fs::path(res.dir) / animation)) links = link("animation", rel_results(animation)) + plain(" · ") + links;
             if (has_image) links = link("climb image", rel_results(image)) + plain(" · ") + links;
             rows.push_back({Cell(target("run-" + anchor(r.run_id)) + code(r.run_id)), Cell(r.wall), Cell(labels[i]),
                             Cell(r.get("seed")),
@@ -302,8 +307,13 @@ ReportFiles write_report(const ReportOptions& opt) {
             // Anchor for the runs table's link: a heading would clutter; an empty paragraph with an id.
         }
         for (std::size_t f = 0; f < figs.size(); ++f) {
-            doc.paragraph(target("timeline-" + anchor(res.runs[w.runs[f]].run_id)));
-            doc.figures({figs[f]});
+            const std::string& id = res.runs[w.runs[f]].run_id;
+            doc.paragraph(target("timeline-" + anchor(id)));
+            std::vector<Figure> row = {figs[f]};
+            // The climb image beside its timeline, small; a click opens it whole.
+            if (fs::exists(fs::path(res.dir) / "images" / (id + ".png")))
+                row.push_back({rel_results("images/" + id + ".png"), "climb image of " + id, 300});
+            doc.figures(row);
         }
     }
 
