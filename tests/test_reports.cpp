@@ -48,13 +48,14 @@ TEST(Report, SmallSweepWithTracesAndAnImage) {
     expect_html_sound(f.html);
     for (const std::string& img : f.images) EXPECT_TRUE(fs::exists(img)) << img;
     const HtmlCheck h = check_html(f.html);
-    // Timelines (6), waist heights (3 walls), solve times, two feature plots.
-    EXPECT_EQ(h.images.size(), 6u + 3u + 1u + 2u);
-    // The climb image is linked from its run's row, and no other run links one.
-    std::size_t image_links = 0;
-    for (const std::string& l : h.links) image_links += l.rfind("images/", 0) == 0;
-    EXPECT_EQ(image_links, 1u);
-    EXPECT_NE(std::find(h.links.begin(), h.links.end(), "images/" + runs[1].run_id + ".png"), h.links.end());
+    // Timelines (6), waist heights (3 walls), solve times, two feature plots, and the one
+    // climb image beside its timeline.
+    EXPECT_EQ(h.images.size(), 6u + 3u + 1u + 2u + 1u);
+    // The climb image is linked from its run's row (and its thumbnail), no other run's.
+    std::set<std::string> image_links;
+    for (const std::string& l : h.links)
+        if (l.rfind("images/", 0) == 0) image_links.insert(l);
+    EXPECT_EQ(image_links, (std::set<std::string>{"images/" + runs[1].run_id + ".png"}));
     const std::string html = slurp(f.html);
     for (const char* s : {"Summary: walls by solvers", "Hold choice", "Waist height against time", "Solve-time distributions",
                           "Climb time against wall features", "class=\"best\""})
