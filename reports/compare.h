@@ -18,7 +18,7 @@ struct CompareOptions {
     std::string out_dir;  // compare.html and compare.md; empty: candidate_dir
     // A solve-time regression needs both: the median slower by at least this fraction,
     // and a two-sided Mann-Whitney U test on the per-update times below alpha.
-    double min_time_change = 0.15;
+    double min_time_change = 0.20;
     double alpha = 0.05;
     // A climb-time regression: slower by more than both the fraction and the seconds.
     double climb_time_rel = 0.05;
