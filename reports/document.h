@@ -43,6 +43,7 @@ struct Figure {
     std::string src;      // image file, relative to the document
     std::string caption;  // also the alt text
     int width_px = 0;     // 0: natural size
+    std::string id;       // an anchor when not empty
 };
 
 struct Block {

@@ -63,7 +63,7 @@ pre { background: #f6f8fa; padding: .8em; overflow-x: auto; border: 1px solid #e
 .figs { display: flex; flex-wrap: wrap; gap: 1em; }
 figure { margin: 0; }
 figure img { border: 1px solid #ddd; max-width: 100%; background: #fff; }
-figcaption { font-size: .85em; color: #444; max-width: 700px; }
+figcaption { font-size: .85em; color: #444; max-width: 660px; }
 )";
 
 }  // namespace
@@ -97,7 +97,7 @@ std::string to_html(const Document& doc) {
             case Block::Kind::Figures: {
                 o += "<div class=\"figs\">\n";
                 for (const Figure& f : b.figures) {
-                    o += "<figure><a href=\"" + esc(f.src) + "\"><img src=\"" + esc(f.src) + "\" alt=\"" + esc(f.caption) + "\"" +
+                    o += std::string("<figure") + (f.id.empty() ? "" : " id=\"" + esc(f.id) + "\"") + "><a href=\"" + esc(f.src) + "\"><img src=\"" + esc(f.src) + "\" alt=\"" + esc(f.caption) + "\"" +
                          (f.width_px ? " width=\"" + std::to_string(f.width_px) + "\"" : "") + "></a><figcaption>" +
                          esc(f.caption) + "</figcaption></figure>\n";
                 }

@@ -298,23 +298,24 @@ ReportFiles write_report(const ReportOptions& opt) {
                 t_end = std::max(t_end, g.end_s);
             }
             const std::string name = "holds-" + anchor(r.run_id) + ".svg";
-            plot_gantt((plots_dir / name).string(), r.wall + " · " + labels[i] + " — grasps per limb", r.limbs, bars, t_end,
+            const std::string seed = r.get("seed").empty() || r.get("seed") == "0" ? "" : " seed " + r.get("seed");
+            plot_gantt((plots_dir / name).string(), r.wall + " · " + labels[i] + seed + " — grasps per limb", r.limbs, bars, t_end,
                        r.climb_time_s, "climb time");
             figs.push_back({add_svg(name), r.run_id + ": " + (r.climbed ? fmt::format("climbed in {:.2f} s", *r.climb_time_s)
                                                                         : fmt::format("not climbed, best {:.2f} m", r.best_height_m)) +
                                                (r.has_grasp_rows ? "" : " (no grasps.csv: no timeline)"),
-                            900});
-            // Anchor for the runs table's link: a heading would clutter; an empty paragraph with an id.
+                            660, ""});
         }
+        // Two timelines a row on a wide screen; each with its climb image, when there is one.
+        std::vector<Figure> row;
         for (std::size_t f = 0; f < figs.size(); ++f) {
             const std::string& id = res.runs[w.runs[f]].run_id;
-            doc.paragraph(target("timeline-" + anchor(id)));
-            std::vector<Figure> row = {figs[f]};
-            // The climb image beside its timeline, small; a click opens it whole.
+            figs[f].id = "timeline-" + anchor(id);
+            row.push_back(figs[f]);
             if (fs::exists(fs::path(res.dir) / "images" / (id + ".png")))
-                row.push_back({rel_results("images/" + id + ".png"), "climb image of " + id, 300});
-            doc.figures(row);
+                row.push_back({rel_results("images/" + id + ".png"), "climb image of " + id, 300, ""});
         }
+        doc.figures(row);
     }
 
     // --- Plots.
@@ -342,7 +343,7 @@ ReportFiles write_report(const ReportOptions& opt) {
             p.h_line_label = "goal height";
             const std::string name = "waist-" + anchor(key) + ".svg";
             plot_lines((plots_dir / name).string(), p);
-            figs.push_back({add_svg(name), "Wall " + key + ": waist height (joint 0) from the traces.", 720});
+            figs.push_back({add_svg(name), "Wall " + key + ": waist height (joint 0) from the traces.", 660, ""});
         }
         if (figs.empty()) {
             doc.paragraph(plain("No traces in this folder (trace/<run id>.csv), so no waist-height plots: run the sweep with ") +
@@ -368,7 +369,7 @@ ReportFiles write_report(const ReportOptions& opt) {
         for (const BoxStats& b : boxes)
             rows.push_back({Cell(b.label), Cell(std::to_string(b.n)), Cell(ms(b.p05)), Cell(ms(b.q1)), Cell(ms(b.median)),
                             Cell(ms(b.q3)), Cell(ms(b.p95)), Cell(ms(b.max))});
-        doc.figures({{add_svg("solve-times.svg"), "Every update's solve time (solve_times/), pooled over each solver's runs.", 0}});
+        doc.figures({{add_svg("solve-times.svg"), "Every update's solve time (solve_times/), pooled over each solver's runs.", 0, ""}});
         doc.table({"solver", "updates", "p5 (ms)", "p25 (ms)", "median (ms)", "p75 (ms)", "p95 (ms)", "max (ms)"}, rows);
     } else {
         doc.paragraph(plain("No per-update solve times (solve_times/) in this folder."));
@@ -400,8 +401,8 @@ ReportFiles write_report(const ReportOptions& opt) {
         }
         plot_points((plots_dir / "climb-time-holds.svg").string(), by_count);
         plot_points((plots_dir / "climb-time-stability.svg").string(), by_stability);
-        doc.figures({{add_svg("climb-time-holds.svg"), "Climb time of every climbed run against its wall's hold count.", 720},
-                     {add_svg("climb-time-stability.svg"), "The same against the wall's mean hold stability.", 720}});
+        doc.figures({{add_svg("climb-time-holds.svg"), "Climb time of every climbed run against its wall's hold count.", 660, ""},
+                     {add_svg("climb-time-stability.svg"), "The same against the wall's mean hold stability.", 660, ""}});
         doc.paragraph(plain(fmt::format("{} runs that did not climb are not in these plots (see the summary for their best heights). "
                                         "Wall features come from walls/<wall hash>.yaml.",
                                         failed)));
