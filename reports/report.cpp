@@ -137,6 +137,14 @@ ReportFiles write_report(const ReportOptions& opt) {
                       plain(" is one control update's optimisation, and the real-time factor (RT) is dt_ctrl over its median."));
     }
 
+    {
+        Text toc = plain("Contents: ") + link("summary", "#summary") + plain(" · ") + link("runs", "#runs") + plain(" · ") +
+                   link("hold choice", "#holds") + plain(" · ") + link("plots", "#plots");
+        // `climb compare` may have written its verdict beside this report.
+        if (fs::exists(fs::path(out_dir) / "compare.html")) toc = toc + plain(" · ") + link("comparison with the baseline", "compare.html");
+        doc.paragraph(toc);
+    }
+
     // --- Summary: walls by solver configurations.
     doc.heading(2, "Summary: walls by solvers", "summary");
     {
@@ -197,7 +205,9 @@ ReportFiles write_report(const ReportOptions& opt) {
                                                            a.climbed, a.n, lo, hi),
                              href);
                 }
-                if (any_climbed ? (!a.times.empty() && median(a.times) == best_time) : h == best_height) tone = "best";
+                // Compared as shown (to 0.01): figures that read the same are equally best.
+                auto cs = [](double v) { return std::round(v * 100); };
+                if (any_climbed ? (!a.times.empty() && cs(median(a.times)) == cs(best_time)) : cs(h) == cs(best_height)) tone = "best";
                 else if (!a.climbed) tone = "fail";
                 const double med = median(a.medians);
                 const std::string timing = fmt::format("solve {} / {} ms, RT {}×", ms(med), ms(median(a.p95s)), rt(median(a.rts)));
