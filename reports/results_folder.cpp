@@ -3,11 +3,9 @@
 #include <csv.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <numeric>
 #include <sstream>
 
 #include "cli/wall_file.h"
@@ -72,7 +70,7 @@ int to_int(const std::string& s) {
     return v ? static_cast<int>(*v) : 0;
 }
 
-// Column index by name; -1 when absent.
+// Column index by name.
 std::map<std::string, std::size_t> index_of(const std::vector<std::string>& header) {
     std::map<std::string, std::size_t> m;
     for (std::size_t i = 0; i < header.size(); ++i) m.emplace(header[i], i);
@@ -84,7 +82,6 @@ std::map<std::string, std::size_t> index_of(const std::vector<std::string>& head
 std::optional<double> to_number(const std::string& text) {
     if (text.empty()) return std::nullopt;
     char* end = nullptr;
-    errno = 0;
     const double v = std::strtod(text.c_str(), &end);
     if (end == text.c_str() || *end != '\0') return std::nullopt;
     return v;
