@@ -206,3 +206,20 @@ TEST(Compare, CommandLineExitCodes) {
     EXPECT_EQ(run({"compare", dir}), 2);
     EXPECT_EQ(run({"compare", dir, dir, "--alpha", "7"}), 2);
 }
+
+// A folder from a version that kept no per-update times: ratios from runs.csv's columns,
+// no U test, so no timing verdict, and nothing else changes.
+TEST(Compare, WithoutSolveTimesJudgesNoTiming) {
+    const std::string dir = small_sweep();
+    const std::string old = copy_folder(dir, "old_version");
+    fs::remove_all(old + "/solve_times");
+    const Outcome o = compare(old, dir);
+    EXPECT_EQ(o.code, 0) << o.out;
+    for (const RunComparison& r : o.cmp.matched) {
+        EXPECT_FALSE(r.u_test);
+        ASSERT_TRUE(r.median_ratio);
+        EXPECT_NEAR(*r.median_ratio, 1.0, 1e-3);  // runs.csv's median is the same sample's
+        EXPECT_EQ(r.verdict, Verdict::Same);
+    }
+    EXPECT_NE(slurp(fs::path(dir).parent_path().string() + "/compare.html").find("no solve_times/"), std::string::npos);
+}
