@@ -27,6 +27,7 @@
 #include "cli/wall_file.h"
 #include "cli/walls_command.h"
 #include "climbmpc/model.h"
+#include "reports/report_command.h"
 #include "solver/optimizer.h"
 
 namespace fs = std::filesystem;
@@ -289,7 +290,8 @@ int main(int argc, char** argv) {
     app.add_subcommand("robots", "the generated robots")->callback([&] { exit_code = robots_command(); });
     climb::walls::add_walls_command(app, &exit_code);
     climb::render::add_render_command(app, &exit_code);
-    app.footer("exit codes: 0 every run done (climbed or not), 2 bad input, 3 some runs errored, 130 interrupted");
+    climb::reports::add_report_commands(app, &exit_code);
+    app.footer("exit codes: 0 every run done (climbed or not), 2 bad input, 3 some runs errored, 130 interrupted;\n  compare: 0 no regression, 1 a regression, 2 bad input");
 
     try {
         app.parse(argc, argv);

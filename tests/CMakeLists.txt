@@ -66,3 +66,13 @@ target_link_libraries(climb_render_tests PRIVATE climb_render climb_walls GIF::G
 # LeakSanitizer, which CI runs (ASAN_OPTIONS=detect_leaks=1).
 gtest_discover_tests(climb_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp:print_suppressions=0")
+
+# Reports and `climb compare`: the statistics, then both commands on results folders made
+# by the built `climb` binary. libxml2's HTML parser checks the HTML they write.
+find_package(LibXml2 REQUIRED)
+add_executable(climb_reports_tests test_mann_whitney.cpp test_compare.cpp test_reports.cpp)
+target_compile_definitions(climb_reports_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           CLIMB_BINARY="$<TARGET_FILE:climb>")
+target_link_libraries(climb_reports_tests PRIVATE climb_reports LibXml2::LibXml2 GTest::gtest GTest::gtest_main)
+add_dependencies(climb_reports_tests climb)
+gtest_discover_tests(climb_reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
