@@ -383,3 +383,24 @@ TEST(ClimbCli, ListsSolversRobotsAndWalls) {
     EXPECT_NE(w.out.find("random60"), std::string::npos);
     EXPECT_EQ(run_climb_binary("fly", dir).code, 2) << "an unknown command is bad input";
 }
+
+// The whole pipeline through the binary: a run with images, its report, and a
+// comparison of the folder with itself (nothing regressed: exit 0).
+TEST(ClimbCli, ImagesReportAndCompareThroughTheBinary) {
+    const std::string dir = scratch("pipeline");
+    const std::string out = dir + "/out";
+    const Result r = run_climb_binary("run --wall " + quote(wall("grid")) + " --set dt_ctrl=0.05 --images --out " + quote(out), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto runs = rows_of(out + "/runs.csv");
+    ASSERT_EQ(runs.size(), 1u);
+    const std::string id = runs[0].at("run_id");
+    for (const std::string& f : {"/images/" + id + ".png", "/images/" + id + ".gif", "/trace/" + id + ".csv"})
+        EXPECT_TRUE(fs::exists(out + f)) << f;
+    const Result report = run_climb_binary("report " + quote(out), dir);
+    EXPECT_EQ(report.code, 0) << report.err;
+    EXPECT_TRUE(fs::exists(out + "/report.html"));
+    EXPECT_NE(slurp(out + "/report.html").find("images/" + id + ".png"), std::string::npos) << "the image is linked";
+    const Result same = run_climb_binary("compare " + quote(out) + " " + quote(out), dir);
+    EXPECT_EQ(same.code, 0) << same.out << same.err;
+    EXPECT_EQ(run_climb_binary("compare " + quote(out) + " " + quote(dir + "/nothing"), dir).code, 2);
+}
