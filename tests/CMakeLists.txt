@@ -55,7 +55,10 @@ target_compile_definitions(climb_cli_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_S
                            CLIMB_BINARY="$<TARGET_FILE:climb>")
 target_link_libraries(climb_cli_tests PRIVATE climb_cli GTest::gtest GTest::gtest_main)
 add_dependencies(climb_cli_tests climb)
-gtest_discover_tests(climb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# `climb --images` renders through OSMesa, whose framebuffers are never freed (see
+# lsan_osmesa.supp): the same suppressions for the binary these tests run.
+gtest_discover_tests(climb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp:print_suppressions=0")
 
 # Climb images: rendered off-screen by OSMesa (no X server), checked pixel by pixel.
 add_executable(climb_render_tests test_render.cpp)
