@@ -1,7 +1,11 @@
 #include "cli/parameters.h"
 
-#include <fmt/format.h>
+#include "solver/release/release_rule.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -13,7 +17,7 @@ namespace climb::cli {
 using climb::solver::ClimbOptions;
 using climb::solver::Hessian;
 using climb::solver::OptimizerOptions;
-using climb::solver::Release;
+
 using climb::solver::WarmStart;
 
 namespace {
@@ -68,7 +72,6 @@ Parameter int_param(const char* name, const char* unit, const char* help, Get fi
             }};
 }
 
-const char* release_name(Release r) { return r == Release::Patent ? "patent" : "arbitrated"; }
 const char* hessian_name(Hessian h) { return h == Hessian::TipSpace ? "tip_space" : "exact"; }
 
 const std::vector<Parameter>& table() {
@@ -87,11 +90,12 @@ const std::vector<Parameter>& table() {
         real_param("Sh", "", "weight of the speed-lag terms", F(o.climb.Sh), 0.0, false),
         real_param("Su", "", "weight of the inputs", F(o.climb.Su), 0.0, false),
         {{"release", "", "release rule: arbitrated (spec section 8, default) or patent (the rule as written)"},
-         [](const RunOptions& o) { return std::string(release_name(o.climb.release)); },
+         [](const RunOptions& o) { return o.climb.release; },
          [](RunOptions& o, const std::string& n, const std::string& v) {
-             if (v == "patent") o.climb.release = Release::Patent;
-             else if (v == "arbitrated") o.climb.release = Release::Arbitrated;
-             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not patent or arbitrated");
+             const std::vector<std::string> names = climb::solver::release_rule_names();
+             if (std::find(names.begin(), names.end(), v) == names.end())
+                 throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not " + fmt::format("{}", fmt::join(names, " or ")));
+             o.climb.release = v;
          }},
         real_param("holding_weight", "", "arbitration: Sm, Smf factor of the limbs that hold", F(o.climb.holding_weight), 0.0, false),
         real_param("qh_max", "", "arbitration: clamp of every Qh (<= 0: none)", F(o.climb.qh_max), -1e300, false),

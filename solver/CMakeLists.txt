@@ -9,6 +9,9 @@ add_library(climb_solver STATIC
   cgmres_optimizer.cpp
   ipopt_optimizer.cpp
   closed_loop.cpp
+  wall_holds.cpp
+  release/registry.cpp
+  release/arbitrated.cpp
   metrics.cpp
   nlopt_optimizer.cpp)
 target_include_directories(climb_solver PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,67 +3,20 @@
 // the speed-lag weights Qh from the plant's motion, and stop when the waist
 // reaches the goal or the time runs out.
 //
-// Release rules (which limb may let go, which holds each limb's field sums):
-//  * patent     — the patent's rule exactly: every limb sees every hold it may
-//                 use, every Qh acts, no clamps.
-//  * arbitrated — spec section 8: at most one limb in flight; see closed_loop.cpp.
+// Which limb may let go and which holds each limb's field sums is the release
+// rule's (solver/release/: `patent`, `arbitrated`), called once per update.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "solver/climb_options.h"
 #include "solver/metrics.h"
 #include "solver/optimizer.h"
+#include "solver/wall_holds.h"
 
 namespace climb::solver {
-
-enum class Release { Patent, Arbitrated };
-
-struct WallHold {
-    int id;
-    double x, y, s;
-    unsigned mask;  // limbs that may use it (bit k = tip k)
-};
-
-struct ClimbOptions {
-    std::string optimizer = "rti";
-    std::optional<OptimizerOptions> optimizer_options;  // none: default_options(optimizer)
-    Release release = Release::Arbitrated;
-    double dt_ctrl = 0.01;      // s, update period
-    double time_limit = 60.0;   // s
-    double goal_height = 3.0;   // waist y (m)
-    double v_ref = 0.1;         // m/s
-    int stages = 20;
-    double horizon = 1.0;       // s
-    double sigma = 100.0;
-    double u_bound = 2.0;
-    Hessian hessian = Hessian::TipSpace;
-    Integrator integrator = Integrator::Discrete;
-    // Weights: spec section 7's tuned values for the random wall (Sm = Smf = 3),
-    // which under this arbitration climb both reference walls (the grid's Sm = 1
-    // loses support on random60 in some seeds).
-    double Sm = 3.0, Smf = 3.0, Sh = 10.0, Su = 1.0;
-    // Arbitration (section 8).
-    double holding_weight = 5.0;  // Sm and Smf factor for limbs that hold
-    double qh_max = 1.0;          // clamp of every Qh to [0, qh_max]; <= 0: no clamp
-    double qh_leak = 0.0;         // 1/s: Qh' = v_ref - v_y - qh_leak Qh (spec section 8 measured it to stall); 0: none
-    double regrasp_timeout = 2.0; // s in flight before the limb settles for a near hold
-    double reach_fraction = 0.9;  // a moving limb is offered only holds this close to its root (x its length)
-    MetricsOptions metrics;       // r_grasp, t_grasp_min (goal_height is set from above)
-    // The plant (SUNDIALS CVODE between updates): the model itself, or with a
-    // first-order lag of time constant plant_tau (s) between commanded and actual
-    // speeds, which the controller does not model (robustness to mismatch).
-    double plant_tau = 0.0;
-    // Start holds per limb (indices into the wall): the start pose is the nominal
-    // pose moved onto them (least squares). Empty: with start_on_holds, the hold
-    // nearest to each tip of the nominal pose; without, the nominal pose itself.
-    std::vector<int> start_holds;
-    bool start_on_holds = true;
-    double start_perturbation = 0.0;  // rad, added to every joint angle of the start pose
-    unsigned seed = 0;                // for the perturbation
-    bool record_trace = false;
-};
 
 // One control update, when ClimbOptions::record_trace is set.
 struct ClimbTraceRow {

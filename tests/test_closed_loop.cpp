@@ -19,7 +19,7 @@ TEST(ClosedLoop, PatentRuleClimbsTheGridWall) {
     const climb_model* m = climb_model_find("patent10");
     ASSERT_NE(m, nullptr);
     ClimbOptions o;
-    o.release = Release::Patent;
+    o.release = "patent";
     o.dt_ctrl = 0.05;
     o.time_limit = 40.0;
     o.record_trace = true;
@@ -43,7 +43,7 @@ TEST(ClosedLoop, FailingSolverIsReportedAndTheRunEnds) {
     const climb_model* m = climb_model_find("patent10");
     ASSERT_NE(m, nullptr);
     ClimbOptions o;
-    o.release = Release::Patent;
+    o.release = "patent";
     o.dt_ctrl = 0.1;
     o.time_limit = 2.0;
     o.sigma = std::nan("");  // every cost is NaN: no update can succeed
@@ -68,7 +68,7 @@ TEST_P(HoldByHold, DefaultConfigurationClimbsHoldByHold) {
     const auto& [wall_name, seed] = GetParam();
     const std::vector<WallHold> wall = wall_name == "grid" ? grid_wall() : random60_wall();
     ClimbOptions o;
-    ASSERT_EQ(o.release, Release::Arbitrated);
+    ASSERT_EQ(o.release, "arbitrated");
     o.dt_ctrl = 0.05;
     o.start_perturbation = seed ? 1e-3 : 0.0;
     o.seed = seed;

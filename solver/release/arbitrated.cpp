@@ -1,0 +1,204 @@
+#include "solver/release/arbitrated.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace climb::solver {
+
+// The release arbitration of spec section 8, as state carried between updates:
+//  * one limb at a time may let go: the holding limb with the largest Qh (ties
+//    to the lowest tip); it stays designated until it grasps a new hold;
+//  * its field sums only the free holds above the one it left (a foot's only
+//    those below the waist); every other limb's field holds only its own hold,
+//    with Sm and Smf multiplied by holding_weight;
+//  * after regrasp_timeout without a new grasp (and again after every further
+//    timeout) its field is the one free hold, no lower than the one it left and
+//    within reach, nearest to its tip (the old hold if none is);
+//  * its grasp is any free hold, no lower than the one it left, held for
+//    t_grasp_min; holding limbs have no speed reward (Sh = 0), the waist keeps its;
+//  * every Qh is clamped to [0, qh_max] (and optionally leaks).
+ArbitratedRelease::ArbitratedRelease(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o)
+    : m_(m), wall_(wall), o_(o), own_(m.ntips, -1), near_count_(m.ntips, 0), near_hold_(m.ntips, -1),
+      root_link_(m.ntips, -1), reach_(m.ntips, 0.0), points_(2 * (m.nlinks + 1)) {
+    // A limb is the chain of links from its tip up to the first link shared with
+    // another limb (the torso for an arm, the pelvis for a leg); its root is
+    // where that chain starts and its reach the chain's length.
+    std::vector<int> children(m.nlinks, 0);
+    for (int i = 0; i < m.nlinks; ++i)
+        if (m.link_parent[i] >= 0) ++children[m.link_parent[i]];
+    for (int k = 0; k < m.ntips; ++k) {
+        int link = m.tip_link[k];
+        reach_[k] = m.link_length[link];
+        while (m.link_parent[link] >= 0 && children[m.link_parent[link]] == 1) {
+            link = m.link_parent[link];
+            reach_[k] += m.link_length[link];
+        }
+        root_link_[k] = m.link_parent[link];  // -1: the limb hangs off the waist
+    }
+}
+
+// Each limb starts attached to the hold nearest its tip.
+void ArbitratedRelease::start(const LoopState& s, Ocp& ocp) {
+    for (int k = 0; k < m_.ntips; ++k) own_[k] = nearest_hold(wall_, k, s.tips);
+    update(s, ocp);
+}
+
+// Decide fields and weights for this update; writes the hold masks and the
+// Sm/Smf/Sh blocks of p.
+void ArbitratedRelease::update(const LoopState& s, Ocp& ocp) {
+    const double t = s.t, waist_y = s.x[m_.nlinks + 1];
+    m_.link_points(s.x, points_.data());
+    detect_grasp(t, s.tips, waist_y);
+    if (flying_ < 0) choose_limb(t, s.tips, waist_y, s.qh);
+    // A moving limb whose field has emptied (the waist moved, a hold was taken)
+    // would be pulled by nothing but its speed reward: it settles at once.
+    if (flying_ >= 0 && t - since_ < o_.regrasp_timeout && !has_candidate(flying_, waist_y))
+        since_ = t - o_.regrasp_timeout;
+    for (std::size_t j = 0; j < wall_.size(); ++j) {
+        unsigned mask = 0;
+        for (int k = 0; k < m_.ntips; ++k)
+            if (visible(k, static_cast<int>(j), t, waist_y)) mask |= 1u << k;
+        ocp.holds[j * CLIMB_HOLD_STRIDE + 3] = static_cast<double>(mask & wall_[j].mask);
+    }
+    for (int k = 0; k < m_.ntips; ++k) {
+        // Only a limb that is looking for a higher hold is free of the holding
+        // weight and rewarded for rising; one that settles after its timeout is
+        // held like the others (it may have to go back down). Holding limbs get
+        // no speed reward: with every Qh near its clamp, the rewards of four limbs
+        // and the waist outweigh every well and the whole body lunges up the wall
+        // off its holds (watched near the top of both walls); the waist's reward
+        // alone lifts the body between the holds.
+        const bool searching = k == flying_ && t - since_ < o_.regrasp_timeout;
+        const double w = searching ? 1.0 : o_.holding_weight;
+        ocp.p[m_.p_sm + k] = o_.Sm * w;
+        ocp.p[m_.p_smf + k] = o_.Smf * w;
+        ocp.p[m_.p_sh + k] = searching ? o_.Sh : 0.0;
+    }
+}
+
+// Clamps and leak belong to the arbitration; the patent's rule has neither.
+void ArbitratedRelease::adjust_qh(double dt, std::vector<double>& qh) const {
+    if (o_.qh_leak > 0)
+        for (double& q : qh) q -= o_.qh_leak * dt * q;
+    if (o_.qh_max > 0)
+        for (double& q : qh) q = std::clamp(q, 0.0, o_.qh_max);
+}
+
+// Within reach_fraction of the limb's length from its root, in the current pose.
+bool ArbitratedRelease::reachable(int k, int j) const {
+    const int r = root_link_[k] + 1;  // index into link_points: 0 = waist
+    const double d = std::hypot(wall_[j].x - points_[2 * r], wall_[j].y - points_[2 * r + 1]);
+    return d <= o_.reach_fraction * reach_[k];
+}
+
+// Tips whose link chain starts at a link pointing down in the nominal pose are
+// feet: their field is limited to holds below the waist.
+bool ArbitratedRelease::is_foot(int k) const {
+    int link = m_.tip_link[k];
+    while (m_.link_parent[link] >= 0) link = m_.link_parent[link];
+    return m_.x_nominal[link] < 0;
+}
+
+double ArbitratedRelease::distance(int k, const double* tips, int j) const {
+    return std::hypot(tips[2 * k] - wall_[j].x, tips[2 * k + 1] - wall_[j].y);
+}
+
+bool ArbitratedRelease::free_hold(int j, int self) const {
+    for (int k = 0; k < m_.ntips; ++k)
+        if (k != self && own_[k] == j) return false;
+    return true;
+}
+
+// A hold limb k may reach for when it lets go of hold `left`.
+bool ArbitratedRelease::candidate(int k, int j, int left, double waist_y) const {
+    const bool above = wall_[j].y > wall_[left].y + 1e-9;
+    const bool foot_ok = !is_foot(k) || wall_[j].y < waist_y;
+    return j != left && above && foot_ok && free_hold(j, k) && reachable(k, j);
+}
+
+// Whether hold j is in limb k's field now.
+bool ArbitratedRelease::visible(int k, int j, double t, double waist_y) const {
+    if (k != flying_) return own_[k] == j;
+    if (t - since_ >= o_.regrasp_timeout) return j == (fallback_ >= 0 ? fallback_ : left_);
+    return candidate(k, j, left_, waist_y);
+}
+
+// A grasp: the designated limb within r_grasp of a hold of its field other than
+// the one it left, for t_grasp_min.
+void ArbitratedRelease::detect_grasp(double t, const double* tips, double waist_y) {
+    if (flying_ < 0) return;
+    const int k = flying_;
+    // Any free hold no lower than the one it left counts, in its field or not
+    // (a foot that reaches a hold just above the waist has climbed); one another
+    // limb holds, or a lower one, does not: passing over it is not a grasp.
+    int j = -1;
+    double grasp_d = o_.metrics.r_grasp;
+    for (std::size_t i = 0; i < wall_.size(); ++i) {
+        const double d = distance(k, tips, static_cast<int>(i));
+        const bool ok = wall_[i].y >= wall_[left_].y - 1e-9 && free_hold(static_cast<int>(i), k);
+        if (d <= grasp_d && ok && ((wall_[i].mask >> k) & 1u)) {
+            grasp_d = d;
+            j = static_cast<int>(i);
+        }
+    }
+    if (j >= 0 && j == near_hold_[k]) ++near_count_[k];
+    else near_count_[k] = j >= 0 ? 1 : 0;
+    near_hold_[k] = j;
+    const bool timed_out = t - since_ >= o_.regrasp_timeout;
+    const bool allowed = j >= 0 && (timed_out || j != left_);
+    if (allowed && near_count_[k] * o_.dt_ctrl >= o_.metrics.t_grasp_min - 1e-9) {
+        own_[k] = j;
+        flying_ = -1;
+    }
+    // Every regrasp_timeout in flight: the nearest free hold no lower than the
+    // one it left (that hold included) within reach; the old hold when none is.
+    // Re-chosen at each timeout: a limb pushed away from its choice (the body
+    // moved on) is not left chasing a well too far to pull it.
+    const int period = static_cast<int>((t - since_) / o_.regrasp_timeout + 1e-9);
+    if (period > fallback_period_) {
+        fallback_period_ = period;
+        int best = -1;
+        double best_d = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < wall_.size(); ++i) {
+            const int h = static_cast<int>(i);
+            if (wall_[i].y < wall_[left_].y - 1e-9 || !free_hold(h, k) || !((wall_[i].mask >> k) & 1u)) continue;
+            if (h != left_ && ((is_foot(k) && wall_[i].y >= waist_y) || !reachable(k, h))) continue;
+            const double d = distance(k, tips, h);
+            if (d < best_d) {
+                best_d = d;
+                best = h;
+            }
+        }
+        fallback_ = best >= 0 ? best : left_;
+    }
+}
+
+bool ArbitratedRelease::has_candidate(int k, double waist_y) const {
+    for (std::size_t j = 0; j < wall_.size(); ++j)
+        if (((wall_[j].mask >> k) & 1u) && candidate(k, static_cast<int>(j), own_[k], waist_y)) return true;
+    return false;
+}
+
+// Designate the holding limb with the largest Qh; only limbs at their own hold count.
+void ArbitratedRelease::choose_limb(double t, const double* tips, double waist_y, const double* qh) {
+    int best = -1;
+    for (int k = 0; k < m_.ntips; ++k) {
+        if (own_[k] < 0 || distance(k, tips, own_[k]) > o_.metrics.r_grasp) continue;
+        if (!has_candidate(k, waist_y)) continue;
+        if (best < 0 || qh[k] > qh[best] || (qh[k] == qh[best] && tips[2 * k + 1] < tips[2 * best + 1])) best = k;
+    }
+    // Every limb must be holding before one may go (none is still returning).
+    for (int k = 0; k < m_.ntips; ++k)
+        if (own_[k] < 0 || distance(k, tips, own_[k]) > o_.metrics.r_grasp) return;
+    if (best < 0) return;
+    flying_ = best;
+    left_ = own_[best];
+    since_ = t;
+    fallback_ = -1;
+    fallback_period_ = 0;
+    near_count_[best] = 0;
+    near_hold_[best] = -1;
+}
+
+}  // namespace climb::solver

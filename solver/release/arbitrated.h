@@ -1,0 +1,47 @@
+// The release arbitration (spec section 8 with this project's changes, README
+// "Release rules"): one limb at a time lets go, its field sums only the free
+// holds it may climb to, every other limb's field holds only its own hold.
+#pragma once
+
+#include "solver/release/release_rule.h"
+
+namespace climb::solver {
+
+class ArbitratedRelease final : public ReleaseRule {
+public:
+    ArbitratedRelease(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o);
+
+    const char* name() const override { return "arbitrated"; }
+    void start(const LoopState& s, Ocp& ocp) override;
+    void update(const LoopState& s, Ocp& ocp) override;
+    void adjust_qh(double dt, std::vector<double>& qh) const override;
+    int flying() const override { return flying_; }
+
+private:
+    const climb_model& m_;
+    const std::vector<WallHold>& wall_;
+    const ClimbOptions& o_;
+    std::vector<int> own_;         // the hold each limb is attached to
+    std::vector<int> near_count_;  // consecutive updates near near_hold_
+    std::vector<int> near_hold_;
+    int flying_ = -1;              // the designated limb, or -1
+    int left_ = -1;                // the hold it left
+    double since_ = 0.0;           // when it was designated
+    int fallback_ = -1;            // after the timeout: the one hold it may take
+    int fallback_period_ = 0;      // timeouts elapsed when fallback_ was chosen
+    std::vector<int> root_link_;   // per limb: the link its chain hangs off (-1 = waist)
+    std::vector<double> reach_;    // per limb: length of its chain
+    std::vector<double> points_;   // link_points of the current state
+
+    bool reachable(int k, int j) const;
+    bool is_foot(int k) const;
+    double distance(int k, const double* tips, int j) const;
+    bool free_hold(int j, int self) const;
+    bool candidate(int k, int j, int left, double waist_y) const;
+    bool visible(int k, int j, double t, double waist_y) const;
+    void detect_grasp(double t, const double* tips, double waist_y);
+    bool has_candidate(int k, double waist_y) const;
+    void choose_limb(double t, const double* tips, double waist_y, const double* qh);
+};
+
+}  // namespace climb::solver
