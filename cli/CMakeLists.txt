@@ -40,6 +40,7 @@ add_library(climb_cli STATIC
   parameters.cpp
   run_spec.cpp
   run_climb.cpp
+  start_check.cpp
   sweep_file.cpp
   results.cpp
   progress.cpp

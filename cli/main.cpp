@@ -22,6 +22,7 @@
 #include "cli/render/render_run.h"
 #include "cli/results.h"
 #include "cli/run_climb.h"
+#include "cli/start_check.h"
 #include "cli/sweep_file.h"
 #include "cli/sweep_runner.h"
 #include "cli/wall_file.h"
@@ -77,8 +78,19 @@ void print_summary(const RunRecord& r) {
         if (r.result.updates == 0) return;
     } else if (m.climbed) {
         std::printf("climbed in %.2f s (goal %.2f m)\n", m.climb_time, r.spec.wall->goal_height);
+    } else if (r.status == "lost_support") {
+        std::printf("lost support at %.2f s (too few limbs holding): best height %.2f m of %.2f m\n",
+                    r.result.lost_support_time, m.best_height, r.spec.wall->goal_height);
     } else {
         std::printf("not climbed: best height %.2f m of %.2f m\n", m.best_height, r.spec.wall->goal_height);
+    }
+    if (r.result.start_off_holds > 0) {
+        std::string off;
+        for (std::size_t k = 0; k < r.result.start_residuals.size(); ++k)
+            off += fmt::format("{}{} {:.0f} mm", k ? ", " : "", k < r.limb_names.size() ? r.limb_names[k] : "?",
+                               1e3 * r.result.start_residuals[k]);
+        std::printf("warning: the start pose leaves %d tip(s) off their start holds (%s)\n", r.result.start_off_holds,
+                    off.c_str());
     }
     std::printf("holds per limb:\n");
     for (std::size_t k = 0; k < m.hold_sequence.size(); ++k) {
@@ -93,9 +105,16 @@ void print_summary(const RunRecord& r) {
                 r.first_failure.empty() ? "" : ", first: ", r.first_failure.c_str());
 }
 
+// --strict: every start issue printed; whether there was one.
+bool refuse_start_issues(const char* command, const std::vector<RunSpec>& runs) {
+    const std::vector<climb::walls::WallIssue> issues = strict_start_issues(runs);
+    for (const auto& i : issues) std::fprintf(stderr, "climb %s: %s\n", command, i.to_string().c_str());
+    return !issues.empty();
+}
+
 int run_command(const std::string& wall_file, const std::string& robot, const std::string& solver,
                 const std::string& integrator, const std::vector<std::string>& sets, unsigned seed, const std::string& out,
-                bool trace, bool images, bool resume, bool force) {
+                bool trace, bool images, bool resume, bool force, bool strict) {
     RunSpec spec;
     try {
         spec.wall = std::make_shared<const climb::walls::Wall>(climb::walls::load_wall(wall_file));
@@ -115,6 +134,7 @@ int run_command(const std::string& wall_file, const std::string& robot, const st
             throw std::invalid_argument("integrator '" + integrator + "' is not discrete or cvodes");
         make_run_options(solver, spec.wall->goal_height, spec.wall->sigma ? &*spec.wall->sigma : nullptr, spec.parameters);
         spec.run_id = make_run_id(spec);
+        if (strict && refuse_start_issues("run", {spec})) return kBadInput;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "climb run: %s\n", e.what());
         return kBadInput;
@@ -156,7 +176,7 @@ int run_command(const std::string& wall_file, const std::string& robot, const st
 }
 
 int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool resume, bool force, bool trace,
-                  bool images) {
+                  bool images, bool strict) {
     const bool bundled = sweep_path.empty();
     if (bundled) sweep_path = std::string(CLIMB_SOURCE_DIR) + "/sweeps/default.yaml";
     std::vector<RunSpec> runs;
@@ -164,6 +184,7 @@ int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool
     try {
         sweep = load_sweep(sweep_path);
         runs = expand_sweep(sweep);
+        if (strict && refuse_start_issues("sweep", runs)) return kBadInput;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "climb sweep: %s\n", e.what());
         return kBadInput;
@@ -270,8 +291,10 @@ int main(int argc, char** argv) {
     run->add_flag("--images", images, "also render images/<run id>.png, frames and GIF (implies --trace)");
     run->add_flag("--resume", resume, "add to a folder that has results");
     run->add_flag("--force", force, "start again in a folder that has results (moving them to previous-<time>/)");
+    bool strict = false;
+    run->add_flag("--strict", strict, "refuse a start pose that leaves a tip off its start hold (exit 2)");
     run->footer(parameter_help());
-    run->callback([&] { exit_code = run_command(wall, robot, solver, integrator, sets, seed, out, trace, images, resume, force); });
+    run->callback([&] { exit_code = run_command(wall, robot, solver, integrator, sets, seed, out, trace, images, resume, force, strict); });
 
     auto* sweep = app.add_subcommand("sweep", "every run of a sweep file (default: the bundled sweeps/default.yaml)");
     std::string sweep_file, sweep_out;
@@ -284,11 +307,17 @@ int main(int argc, char** argv) {
     sweep->add_flag("--force", sweep_force, "start again (moving earlier results to previous-<time>/)");
     sweep->add_flag("--trace", sweep_trace, "also write trace/<run id>.csv for every run");
     sweep->add_flag("--images", sweep_images, "also render every run's images as it finishes (implies --trace)");
-    sweep->callback([&] { exit_code = sweep_command(sweep_file, sweep_out, jobs, sweep_resume, sweep_force, sweep_trace, sweep_images); });
+    bool sweep_strict = false;
+    sweep->add_flag("--strict", sweep_strict, "refuse a sweep whose start poses leave a tip off its start hold (exit 2)");
+    sweep->callback([&] { exit_code = sweep_command(sweep_file, sweep_out, jobs, sweep_resume, sweep_force, sweep_trace, sweep_images, sweep_strict); });
 
     app.add_subcommand("solvers", "the optimisers, with versions")->callback([&] { exit_code = solvers_command(); });
     app.add_subcommand("robots", "the generated robots")->callback([&] { exit_code = robots_command(); });
-    climb::walls::add_walls_command(app, &exit_code);
+    climb::walls::add_walls_command(app, &exit_code, [](const climb::walls::Wall& w, const std::string& robot) {
+        const climb_model* m = climb_model_find(robot.c_str());
+        if (!m) throw std::invalid_argument("unknown robot '" + robot + "' (climb robots)");
+        return start_issues(w, *m, climb::solver::ClimbOptions{}.start_tolerance);
+    });
     climb::render::add_render_command(app, &exit_code);
     climb::reports::add_report_commands(app, &exit_code);
     app.footer("exit codes: 0 every run done (climbed or not), 2 bad input, 3 some runs errored, 130 interrupted;\n  compare: 0 no regression, 1 a regression, 2 bad input");

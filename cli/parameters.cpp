@@ -72,6 +72,44 @@ Parameter int_param(const char* name, const char* unit, const char* help, Get fi
             }};
 }
 
+// A hands' or feet's weight: empty (the common weight) unless given.
+template <class Get>
+Parameter group_weight(const char* name, const char* help, Get field) {
+    return {{name, "", help},
+            [field](const RunOptions& o) { return std::isnan(field(o)) ? std::string() : format_number(field(o)); },
+            [field](RunOptions& o, const std::string& n, const std::string& v) {
+                const double d = parse_real(n, v);
+                require(d >= 0, n, v, "must be >= 0");
+                field(o) = d;
+            }};
+}
+
+// One weight per limb, separated by spaces: empty (by group) unless given.
+template <class Get>
+Parameter limb_weights(const char* name, const char* help, Get field) {
+    return {{name, "", help},
+            [field](const RunOptions& o) {
+                std::string text;
+                for (double w : field(o)) text += (text.empty() ? "" : " ") + format_number(w);
+                return text;
+            },
+            [field](RunOptions& o, const std::string& n, const std::string& v) {
+                std::vector<double> w;
+                std::size_t i = 0;
+                while (i < v.size()) {
+                    const std::size_t j = std::min(v.find(' ', i), v.size());
+                    if (j > i) {
+                        const double d = parse_real(n, v.substr(i, j - i));
+                        require(d >= 0, n, v, "must be >= 0 each");
+                        w.push_back(d);
+                    }
+                    i = j + 1;
+                }
+                require(!w.empty(), n, v, "needs one weight per limb");
+                field(o) = w;
+            }};
+}
+
 const char* hessian_name(Hessian h) { return h == Hessian::TipSpace ? "tip_space" : "exact"; }
 
 const std::vector<Parameter>& table() {
@@ -85,10 +123,19 @@ const std::vector<Parameter>& table() {
         real_param("horizon", "s", "prediction horizon T", F(o.climb.horizon), 0.0, true),
         real_param("sigma", "1/m^2", "width of the holds' potential wells (default: the wall's, else 100)", F(o.climb.sigma), 0.0, true),
         real_param("u_bound", "rad/s, m/s", "input bound |u_i|", F(o.climb.u_bound), 0.0, true),
-        real_param("Sm", "", "weight of the hands' potential field", F(o.climb.Sm), 0.0, false),
-        real_param("Smf", "", "weight of the feet's potential field", F(o.climb.Smf), 0.0, false),
-        real_param("Sh", "", "weight of the speed-lag terms", F(o.climb.Sh), 0.0, false),
+        real_param("Sm", "", "running weight of every limb's potential field (Sm_k)", F(o.climb.Sm), 0.0, false),
+        real_param("Smf", "", "terminal weight of every limb's potential field (Smf_k)", F(o.climb.Smf), 0.0, false),
+        real_param("Sh", "", "weight of every limb's and the waist's speed-lag term (Sh_k)", F(o.climb.Sh), 0.0, false),
         real_param("Su", "", "weight of the inputs", F(o.climb.Su), 0.0, false),
+        group_weight("Sm_hands", "Sm of the hands (default: Sm)", F(o.climb.Sm_limbs.hands)),
+        group_weight("Sm_feet", "Sm of the feet (default: Sm)", F(o.climb.Sm_limbs.feet)),
+        limb_weights("Sm_limbs", "Sm per limb in tip order, e.g. '3 3 1 1' (default: by group)", F(o.climb.Sm_limbs.per_limb)),
+        group_weight("Smf_hands", "Smf of the hands (default: Smf)", F(o.climb.Smf_limbs.hands)),
+        group_weight("Smf_feet", "Smf of the feet (default: Smf)", F(o.climb.Smf_limbs.feet)),
+        limb_weights("Smf_limbs", "Smf per limb in tip order (default: by group)", F(o.climb.Smf_limbs.per_limb)),
+        group_weight("Sh_hands", "Sh of the hands (default: Sh)", F(o.climb.Sh_limbs.hands)),
+        group_weight("Sh_feet", "Sh of the feet (default: Sh)", F(o.climb.Sh_limbs.feet)),
+        limb_weights("Sh_limbs", "Sh per limb in tip order (default: by group; the waist's is Sh)", F(o.climb.Sh_limbs.per_limb)),
         {{"release", "", "release rule: arbitrated (spec section 8, default) or patent (the rule as written)"},
          [](const RunOptions& o) { return o.climb.release; },
          [](RunOptions& o, const std::string& n, const std::string& v) {
@@ -102,8 +149,19 @@ const std::vector<Parameter>& table() {
         real_param("qh_leak", "1/s", "arbitration: leak of Qh", F(o.climb.qh_leak), 0.0, false),
         real_param("regrasp_timeout", "s", "arbitration: time in flight before settling for a near hold", F(o.climb.regrasp_timeout), 0.0, true),
         real_param("reach_fraction", "", "arbitration: holds offered within this fraction of a limb's length", F(o.climb.reach_fraction), 0.0, true),
-        real_param("r_grasp", "m", "a tip this close to a hold holds it", F(o.climb.metrics.r_grasp), 0.0, true),
+        real_param("r_grasp", "m", "a tip this close to a hold starts holding it", F(o.climb.metrics.r_grasp), 0.0, true),
+        real_param("r_release", "m", "a holding tip lets go beyond this distance (>= r_grasp)", F(o.climb.metrics.r_release), 0.0, true),
         real_param("t_grasp_min", "s", "shortest holding interval that counts as a grasp", F(o.climb.metrics.t_grasp_min), 0.0, false),
+        int_param("min_support", "", "limbs that must hold once they have (0: no support rule)", F(o.climb.min_support), 0),
+        real_param("support_grace", "s", "support below min_support for longer than this ends the run lost_support", F(o.climb.support_grace), 0.0, false),
+        {{"start_on_holds", "", "true: the nominal pose fitted onto start holds (default); false: the nominal pose"},
+         [](const RunOptions& o) { return std::string(o.climb.start_on_holds ? "true" : "false"); },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             if (v == "true") o.climb.start_on_holds = true;
+             else if (v == "false") o.climb.start_on_holds = false;
+             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not true or false");
+         }},
+        real_param("start_tolerance", "m", "a fitted start tip farther than this from its hold is reported off its hold", F(o.climb.start_tolerance), 0.0, true),
         real_param("plant_tau", "s", "actuator lag of the plant, unknown to the controller (0: none)", F(o.climb.plant_tau), 0.0, false),
         real_param("start_perturbation", "rad", "uniform noise on the start pose's joint angles, drawn from the seed", F(o.climb.start_perturbation), 0.0, false),
         {{"hessian", "", "rti/sqp QP Hessian: tip_space (default) or exact"},
@@ -171,6 +229,9 @@ RunOptions make_run_options(const std::string& solver, double wall_goal_height, 
         if (!p) throw std::invalid_argument("unknown parameter '" + name + "' (climb run --help lists them)");
         p->set(o, name, value);
     }
+    if (o.climb.metrics.r_release < o.climb.metrics.r_grasp)
+        throw std::invalid_argument(fmt::format("parameters 'r_release' ({}) / 'r_grasp' ({}): r_release must be >= r_grasp",
+                                                o.climb.metrics.r_release, o.climb.metrics.r_grasp));
     // The horizon's stages must be longer than nothing the integrators can take.
     if (o.climb.horizon / o.climb.stages < 1e-4)
         throw std::invalid_argument("parameters 'horizon' / 'stages': stages shorter than 0.1 ms");

@@ -30,6 +30,7 @@ void Progress::finished(const RunRecord& r, int climbed, int errors) {
     std::string what;
     if (r.status == "climbed") what = fmt::format("climbed in {:.1f} s", r.result.metrics.climb_time);
     else if (r.status == "not_climbed") what = fmt::format("not climbed (best height {:.2f} m)", r.result.metrics.best_height);
+    else if (r.status == "lost_support") what = fmt::format("lost support at {:.1f} s (best height {:.2f} m)", r.result.lost_support_time, r.result.metrics.best_height);
     else what = "error: " + r.error;
     if (tty_) {
         const int width = 30, fill = total_ ? width * count_ / total_ : width;

@@ -84,7 +84,7 @@ std::vector<std::string> runs_columns() {
     for (const ParameterInfo& p : parameters()) c.push_back(p.name);
     for (const char* name : {"seed", "repeat", "climbed", "climb_time_s", "best_height_m", "n_grasps", "limbs",
                              "hold_sequences", "support_min", "support_ge2_frac", "support_ge3_frac", "downward_regrasps",
-                             "max_limbs_in_flight", "updates", "solver_failures", "first_failure", "iterations_mean",
+                             "max_limbs_in_flight", "lost_support_s", "start_residuals_m", "start_off_holds", "updates", "solver_failures", "first_failure", "iterations_mean",
                              "final_cost", "solve_ms_mean", "solve_ms_median", "solve_ms_p95", "solve_ms_max", "rt_factor",
                              "run_s", "status", "error"})
         c.push_back(name);
@@ -114,12 +114,16 @@ std::vector<std::string> runs_row(const RunRecord& r) {
     for (std::size_t k = 0; k < r.limb_names.size(); ++k) limbs += (k ? ";" : "") + r.limb_names[k];
     for (std::size_t k = 0; k < m.hold_sequence.size(); ++k) sequences += (k ? ";" : "") + join(m.hold_sequence[k], ' ');
     const bool ran = r.result.updates > 0;
+    std::string residuals;  // per limb, in metres to 0.1 mm
+    for (std::size_t k = 0; k < r.result.start_residuals.size(); ++k)
+        residuals += (k ? ";" : "") + num(std::round(r.result.start_residuals[k] * 1e4) / 1e4);
     const std::vector<std::string> rest = {
         std::to_string(s.seed), std::to_string(s.repeat), m.climbed ? "true" : "false",
         m.climbed ? time_num(m.climb_time) : "", ran ? num(m.best_height) : "", ran ? std::to_string(m.grasps.size()) : "",
         limbs, sequences, ran ? std::to_string(m.support_min) : "", ran ? num(m.share_support_ge2) : "",
         ran ? num(m.share_support_ge3) : "", ran ? std::to_string(m.downward_regrasps) : "",
-        ran ? std::to_string(m.max_limbs_in_flight) : "", std::to_string(r.result.updates),
+        ran ? std::to_string(m.max_limbs_in_flight) : "", time_num(r.result.lost_support_time), residuals,
+        ran ? std::to_string(r.result.start_off_holds) : "", std::to_string(r.result.updates),
         std::to_string(r.result.solver_failures), r.first_failure, ran ? num(r.result.mean_iterations) : "",
         ran ? num(r.result.final_cost) : "", num(t.mean), num(t.median), num(t.p95), num(t.max), num(t.realtime_factor),
         num(r.run_seconds), r.status, error ? one_line(r.error) : ""};
@@ -152,10 +156,17 @@ ResultsFolder::ResultsFolder(const std::string& dir, Mode mode) : dir_(dir) {
         throw ResultsError(dir_ + " already holds results (runs.csv); --resume continues that sweep, --force starts "
                                   "again (moving the old results into " + dir_ + "/previous-<time>/)");
     if (has_results && mode == Mode::Force) {
-        const std::string prev = dir_ + "/previous-" + stamp();
-        fs::create_directories(prev);
-        for (const std::string& f : kResultFiles)
-            if (fs::exists(dir_ + "/" + f)) fs::rename(dir_ + "/" + f, prev + "/" + f);
+        // A fresh folder: two --force runs within a second get previous-<time>-2, ...
+        std::string prev = dir_ + "/previous-" + stamp();
+        for (int n = 2; fs::exists(prev); ++n) prev = dir_ + "/previous-" + stamp() + "-" + std::to_string(n);
+        std::error_code ec2;
+        fs::create_directories(prev, ec2);
+        if (ec2) throw ResultsError(prev + ": cannot create it: " + ec2.message());
+        for (const std::string& f : kResultFiles) {
+            if (!fs::exists(dir_ + "/" + f)) continue;
+            fs::rename(dir_ + "/" + f, prev + "/" + f, ec2);
+            if (ec2) throw ResultsError(dir_ + "/" + f + ": cannot move it into " + prev + ": " + ec2.message());
+        }
         notes_.push_back("earlier results moved to " + prev);
     }
     if (mode == Mode::Resume && fs::exists(runs)) {

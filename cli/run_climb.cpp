@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "climbmpc/model.h"
+#include "cli/start_check.h"
 
 namespace climb::cli {
 
@@ -17,27 +18,6 @@ std::vector<WallHold> solver_wall(const climb::walls::Wall& wall) {
     return holds;
 }
 
-namespace {
-
-// The wall's start holds (limb -> hold id) as indices, one per limb; limbs the wall
-// leaves out start on the hold nearest to them (the closed loop's rule): then all
-// are left to the closed loop.
-std::vector<int> start_holds(const climb::walls::Wall& wall, const climb_model& m) {
-    if (wall.start.empty()) return {};
-    std::vector<int> start(m.ntips, -1);
-    for (const auto& [limb, id] : wall.start) {
-        if (limb < 0 || limb >= m.ntips)
-            throw std::invalid_argument("wall '" + wall.name + "': start names limb " + std::to_string(limb) + ", robot " +
-                                        m.name + " has " + std::to_string(m.ntips));
-        for (std::size_t i = 0; i < wall.holds.size(); ++i)
-            if (wall.holds[i].id == id) start[limb] = static_cast<int>(i);
-    }
-    for (int s : start)
-        if (s < 0) return {};  // partial: the closed loop's nearest holds for every limb
-    return start;
-}
-
-}  // namespace
 
 RunRecord run_climb(const RunSpec& spec) {
     const auto begin = std::chrono::steady_clock::now();
@@ -57,16 +37,18 @@ RunRecord run_climb(const RunSpec& spec) {
         else throw std::invalid_argument("unknown integrator '" + spec.integrator + "' (discrete or cvodes)");
         o.climb.seed = spec.seed;
         o.climb.record_trace = spec.trace;
-        o.climb.start_holds = start_holds(wall, *m);
+        o.climb.start_holds = wall_start_holds(wall, *m);
         rec.result = climb::solver::climb(*m, solver_wall(wall), o.climb);
         rec.solver_version = rec.result.solver_version;
         const std::string& s = rec.result.status;
+        rec.first_failure = rec.result.first_failure;
         if (s.rfind("plant_failed", 0) == 0) {
             rec.status = "error";
             rec.error = s;
+        } else if (s == "lost_support") {
+            rec.status = "lost_support";
         } else {
             rec.status = rec.result.metrics.climbed ? "climbed" : "not_climbed";
-            if (s != "climbed" && s != "time_limit") rec.first_failure = s;
         }
     } catch (const std::exception& e) {
         rec.status = "error";

@@ -18,7 +18,10 @@ struct RunRecord {
     climb::solver::ClimbResult result;
     std::vector<std::string> limb_names;
     std::string solver_version;
-    std::string status;  // "climbed", "not_climbed" (time limit or plant stopped short) or "error"
+    // "climbed" (the goal reached with support), "not_climbed" (the time limit),
+    // "lost_support" (fewer than min_support limbs held for longer than support_grace)
+    // or "error"
+    std::string status;
     std::string error;   // why, for "error"
     std::string first_failure;  // the first failed update's status (the loop kept the last plan), if any
     double run_seconds = 0.0;  // wall-clock time of the whole run

@@ -41,6 +41,8 @@ struct Wall {
     std::string generator;        // provenance map as YAML text (block style); empty: none
     std::vector<Hold> holds;      // file order (also the order the solver sums them in)
     std::string path;             // where it was read from (messages only; not content)
+    int start_line = 0;           // line of `start` in that file, 0: none (messages only)
+    std::vector<int> hold_lines;  // line of each hold in that file (messages only)
 
     // Content equality: every field but `path`.
     bool operator==(const Wall& o) const {

@@ -313,6 +313,7 @@ private:
                 if (mask != 0) r.hold.limb_mask = mask;
             }
             wall.holds.push_back(r.hold);
+            wall.hold_lines.push_back(item.line);
             read.push_back(r);
         }
 
@@ -360,6 +361,7 @@ private:
     }
 
     void read_start(const Entry& e, Wall& wall) {
+        wall.start_line = e.line;
         if (!e.node.IsMap()) {
             report(e, "expected a map limb -> hold id (e.g. {0: 12, 1: 11}), got " + describe(e.node));
             return;

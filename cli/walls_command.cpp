@@ -79,11 +79,20 @@ int run_list(std::vector<std::string> dirs) {
     return bad ? kBadInput : kOk;
 }
 
-int run_validate(const std::vector<std::string>& files) {
+int run_validate(const std::vector<std::string>& files, const StrictCheck& strict, const std::string& robot) {
     bool bad = false;
     for (const std::string& f : files) {
         try {
             const Wall w = load_wall(f);
+            if (strict) {
+                std::vector<WallIssue> issues;
+                try {
+                    issues = strict(w, robot);
+                } catch (const std::exception& e) {
+                    issues.push_back({f, 0, "start", e.what()});
+                }
+                if (!issues.empty()) throw WallError(issues);
+            }
             std::cout << "ok  " << f << " (" << w.holds.size() << " holds, " << wall_hash(w) << ")\n";
         } catch (const WallError& e) {
             std::cerr << e.what() << "\n";
@@ -175,7 +184,7 @@ int run_generate(GenerateArgs& a) {
 
 }  // namespace
 
-void add_walls_command(CLI::App& app, int* exit_code) {
+void add_walls_command(CLI::App& app, int* exit_code, StrictCheck strict) {
     CLI::App* walls = app.add_subcommand("walls", "List, validate and generate wall files (walls/README.md)");
     walls->require_subcommand(1);
 
@@ -187,7 +196,15 @@ void add_walls_command(CLI::App& app, int* exit_code) {
     auto files = std::make_shared<std::vector<std::string>>();
     CLI::App* validate = walls->add_subcommand("validate", "Check wall files; exit code 2 if any is bad");
     validate->add_option("FILES", *files, "Wall files")->required();
-    validate->callback([files, exit_code] { *exit_code = run_validate(*files); });
+    auto strict_on = std::make_shared<bool>(false);
+    auto robot = std::make_shared<std::string>("patent10");
+    if (strict) {
+        validate->add_flag("--strict", *strict_on, "also check that the robot's start pose puts every tip on its start hold");
+        validate->add_option("--robot", *robot, "the robot of --strict (default patent10)");
+    }
+    validate->callback([files, exit_code, strict, strict_on, robot] {
+        *exit_code = run_validate(*files, *strict_on ? strict : StrictCheck{}, *robot);
+    });
 
     auto gen = std::make_shared<GenerateArgs>();
     CLI::App* generate = walls->add_subcommand("generate", "Make a wall of a family from a seed (YAML to stdout or -o)");

@@ -77,7 +77,14 @@ RunComparison compare_run(const Run& a, const Run& b, const Results& base, const
     const bool a_err = a.status == "error", b_err = b.status == "error";
     if (b_err && !a_err) c.regressions.push_back("errored: " + b.error);
     if (a_err && !b_err) c.improvements.push_back("no longer errors");
-    if (a.climbed && !b.climbed && !b_err) c.regressions.push_back(fmt::format("no longer climbs (best {:.2f} m)", b.best_height_m));
+    if (a.climbed && !b.climbed && !b_err)
+        c.regressions.push_back(b.status == "lost_support"
+                                    ? fmt::format("no longer climbs: loses support (best {:.2f} m)", b.best_height_m)
+                                    : fmt::format("no longer climbs (best {:.2f} m)", b.best_height_m));
+    if (a.status != "lost_support" && b.status == "lost_support" && !a.climbed)
+        c.regressions.push_back("loses support now");
+    if (a.status == "lost_support" && b.status != "lost_support" && !b_err && !b.climbed)
+        c.improvements.push_back("no longer loses support");
     if (!a.climbed && b.climbed) c.improvements.push_back("climbs now");
     c.best_height_change_m = b.best_height_m - a.best_height_m;
     if (a.climb_time_s && b.climb_time_s) {

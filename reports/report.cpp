@@ -118,21 +118,24 @@ ReportFiles write_report(const ReportOptions& opt) {
     doc.title = "climbmpc report: " + fs::path(opt.results_dir).lexically_normal().filename().string();
     if (doc.title == "climbmpc report: ") doc.title = "climbmpc report";
     {
-        int climbed = 0, errors = 0;
-        for (const Run& r : res.runs) climbed += r.climbed, errors += r.status == "error";
-        doc.paragraph(plain(fmt::format("{} runs on {} walls with {} solver configurations: {} climbed, {} did not, {} errored. ",
+        int climbed = 0, errors = 0, lost = 0;
+        for (const Run& r : res.runs) climbed += r.climbed, errors += r.status == "error", lost += r.status == "lost_support";
+        doc.paragraph(plain(fmt::format("{} runs on {} walls with {} solver configurations: {} climbed, {} did not ({} of them "
+                                        "lost support), {} errored. ",
                                         res.runs.size(), walls.size(), configs.size(), climbed,
-                                        static_cast<int>(res.runs.size()) - climbed - errors, errors)) +
+                                        static_cast<int>(res.runs.size()) - climbed - errors, lost, errors)) +
                       plain("Results folder ") + code(opt.results_dir) + plain("."));
         const nlohmann::json& m = res.meta;
         doc.paragraph(plain(fmt::format("climbmpc {} (git {}), {} {}, on {} ({} cores, {} jobs); {} to {}; sweep file: {}.",
                                         meta_str(m, "climbmpc_version"), meta_str(m, "git_revision"), meta_str(m, "compiler"),
                                         meta_str(m, "build_type"), meta_str(m, "cpu"), meta_str(m, "cores"), meta_str(m, "jobs"),
                                         meta_str(m, "start_time"), meta_str(m, "end_time"), meta_str(m, "sweep_file"))));
-        doc.paragraph(plain("Words as in the spec (section 5): a ") + bold("grasp") +
-                      plain(" is a tip within r_grasp of a hold for at least t_grasp_min; the ") + bold("climb time") +
-                      plain(" is when the waist first reaches the wall's goal height (a run that does not is a failure, shown with "
-                            "its best height); ") +
+        doc.paragraph(plain("Words (docs/method.md): a tip ") + bold("holds") +
+                      plain(" a hold from when it comes within r_grasp until it is farther than r_release; a ") + bold("grasp") +
+                      plain(" is holding for at least t_grasp_min; a run has ") + bold("climbed") +
+                      plain(" when the waist reaches the wall's goal height with support all the way (a run that does not is a "
+                            "failure, shown with its best height; one whose support fell below min_support for longer than "
+                            "support_grace ends ") + bold("lost support") + plain("); ") +
                       bold("support") + plain(" is how many limbs hold; ") + bold("solve time") +
                       plain(" is one control update's optimisation, and the real-time factor (RT) is dt_ctrl over its median."));
     }
@@ -243,7 +246,10 @@ ReportFiles write_report(const ReportOptions& opt) {
             if (has_image) links = link("climb image", rel_results(image)) + plain(" · ") + links;
             rows.push_back({Cell(target("run-" + anchor(r.run_id)) + code(r.run_id)), Cell(r.wall), Cell(labels[i]),
                             Cell(r.get("seed")),
-                            Cell(r.status == "error" ? "error: " + r.error : r.climbed ? "yes" : "no",
+                            Cell(r.status == "error"          ? "error: " + r.error
+                                 : r.climbed                      ? "yes"
+                                 : r.status == "lost_support"     ? "no: lost support at " + r.get("lost_support_s") + " s"
+                                                                  : "no",
                                  r.status == "error" ? "bad" : r.climbed ? "" : "fail"),
                             Cell(r.climb_time_s ? fmt::format("{:.2f}", *r.climb_time_s) : "", r.climb_time_s ? "" : "muted"),
                             Cell(fmt::format("{:.2f}", r.best_height_m)), Cell(std::to_string(r.n_grasps)),

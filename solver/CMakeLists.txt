@@ -10,6 +10,8 @@ add_library(climb_solver STATIC
   ipopt_optimizer.cpp
   closed_loop.cpp
   wall_holds.cpp
+  climb_options.cpp
+  start_pose.cpp
   release/registry.cpp
   release/arbitrated.cpp
   metrics.cpp

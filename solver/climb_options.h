@@ -2,6 +2,7 @@
 // the weights, the release rule and its knobs, the plant and the start.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,15 @@
 #include "solver/optimizer.h"
 
 namespace climb::solver {
+
+// A weight per limb: for tip k its own value if given, else its group's (hands
+// or feet, solver/limbs.h), else the common one.
+struct LimbWeights {
+    double hands = std::numeric_limits<double>::quiet_NaN();  // NaN: not given
+    double feet = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> per_limb;  // empty, or one per tip (NaN: not given)
+    double of(const climb_model& m, int k, double common) const;
+};
 
 struct ClimbOptions {
     std::string optimizer = "rti";
@@ -27,24 +37,42 @@ struct ClimbOptions {
     Integrator integrator = Integrator::Discrete;
     // Weights: spec section 7's tuned values for the random wall (Sm = Smf = 3),
     // which under this arbitration climb both reference walls (the grid's Sm = 1
-    // loses support on random60 in some seeds).
+    // loses support on random60 in some seeds). Sm and Smf weigh every limb's
+    // field in the running and the terminal cost, Sh every limb's and the waist's
+    // speed lag; the per-limb weights below override them for some limbs.
     double Sm = 3.0, Smf = 3.0, Sh = 10.0, Su = 1.0;
+    LimbWeights Sm_limbs, Smf_limbs, Sh_limbs;
+    // Sm_k, Smf_k, Sh_k of tip k (spec section 3's per-limb weights): the most
+    // specific value given.
+    double sm(const climb_model& m, int k) const { return Sm_limbs.of(m, k, Sm); }
+    double smf(const climb_model& m, int k) const { return Smf_limbs.of(m, k, Smf); }
+    double sh(const climb_model& m, int k) const { return Sh_limbs.of(m, k, Sh); }
     // Arbitration (section 8).
     double holding_weight = 5.0;  // Sm and Smf factor for limbs that hold
     double qh_max = 1.0;          // clamp of every Qh to [0, qh_max]; <= 0: no clamp
     double qh_leak = 0.0;         // 1/s: Qh' = v_ref - v_y - qh_leak Qh (spec section 8 measured it to stall); 0: none
     double regrasp_timeout = 2.0; // s in flight before the limb settles for a near hold
     double reach_fraction = 0.9;  // a moving limb is offered only holds this close to its root (x its length)
-    MetricsOptions metrics;       // r_grasp, t_grasp_min (goal_height is set from above)
+    // r_grasp, r_release, t_grasp_min (goal_height is set from above): a tip that
+    // comes within 5 cm holds until it is 8 cm away (hysteresis, solver/metrics.h).
+    MetricsOptions metrics = {0.05, 0.08, 0.1};
+    // Support: once at least min_support limbs hold, a run whose support stays
+    // below that for longer than support_grace ends "lost_support" (a climber
+    // that lets go of everything falls: 0.2 s of free fall is 0.2 m).
+    int min_support = 2;
+    double support_grace = 0.2;   // s
     // The plant (SUNDIALS CVODE between updates): the model itself, or with a
     // first-order lag of time constant plant_tau (s) between commanded and actual
     // speeds, which the controller does not model (robustness to mismatch).
     double plant_tau = 0.0;
     // Start holds per limb (indices into the wall): the start pose is the nominal
-    // pose moved onto them (least squares). Empty: with start_on_holds, the hold
-    // nearest to each tip of the nominal pose; without, the nominal pose itself.
+    // pose moved onto them (least squares, solver/start_pose.h). Empty: the hold
+    // nearest to each tip of the nominal pose. start_on_holds false: the nominal
+    // pose itself. A fitted tip farther than start_tolerance from its hold is
+    // reported (ClimbResult::start_off_holds).
     std::vector<int> start_holds;
     bool start_on_holds = true;
+    double start_tolerance = 0.01;  // m
     double start_perturbation = 0.0;  // rad, added to every joint angle of the start pose
     unsigned seed = 0;                // for the perturbation
     bool record_trace = false;

@@ -2,6 +2,7 @@
 
 #include "solver/plant.h"
 #include "solver/release/release_rule.h"
+#include "solver/start_pose.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -13,42 +14,13 @@
 
 namespace climb::solver {
 
-namespace {
-
-// The nominal pose moved, in the least-squares sense, so that every tip sits on
-// its start hold (spec section 2): Gauss-Newton on |tips(x) - holds|^2 with a
-// small pull towards the nominal pose, which keeps the redundant joints put.
-std::vector<double> start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start) {
-    const int nt = m.ntips, nq = m.nq;
-    std::vector<double> x(m.x_nominal, m.x_nominal + m.nx), tips(2 * nt), J(2 * nt * m.nx);
-    const Eigen::Map<const Eigen::VectorXd> nominal(m.x_nominal, nq);
-    // Levenberg-Marquardt damping: the tips fix 8 of 12 coordinates, and plain
-    // Gauss-Newton takes radian-sized steps along the other 4.
-    const double pull = 1e-3, damping = 1e-2;
-    for (int it = 0; it < 100; ++it) {
-        m.tips(x.data(), tips.data());
-        m.tips_jac(x.data(), J.data());
-        Eigen::VectorXd r(2 * nt);
-        for (int k = 0; k < nt; ++k) {
-            r[2 * k] = tips[2 * k] - wall[start[k]].x;
-            r[2 * k + 1] = tips[2 * k + 1] - wall[start[k]].y;
-        }
-        const Eigen::MatrixXd Jq = Eigen::Map<const Eigen::MatrixXd>(J.data(), 2 * nt, m.nx).leftCols(nq);
-        Eigen::Map<Eigen::VectorXd> q(x.data(), nq);
-        const Eigen::MatrixXd H = Jq.transpose() * Jq + (pull + damping) * Eigen::MatrixXd::Identity(nq, nq);
-        const Eigen::VectorXd step = -H.ldlt().solve(Jq.transpose() * r + pull * (q - nominal));
-        q += step;
-        for (int i = 0; i < nq; ++i) x[i] = std::clamp(x[i], m.x_lower[i], m.x_upper[i]);
-        if (step.lpNorm<Eigen::Infinity>() < 1e-12) break;
-    }
-    return x;
-}
-
-}  // namespace
-
 ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o) {
     if (wall.empty()) throw std::invalid_argument("climb: a wall needs holds");
     const int nt = m.ntips, nx = m.nx, nu = m.nu;
+    for (const auto& [name, w] : {std::pair{"Sm_limbs", &o.Sm_limbs}, {"Smf_limbs", &o.Smf_limbs}, {"Sh_limbs", &o.Sh_limbs}})
+        if (!w->per_limb.empty() && static_cast<int>(w->per_limb.size()) != nt)
+            throw std::invalid_argument(std::string("climb: ") + name + " has " + std::to_string(w->per_limb.size()) +
+                                        " weights, robot " + m.name + " has " + std::to_string(nt) + " limbs");
 
     Ocp ocp = reference_ocp(m);
     ocp.stages = o.stages;
@@ -60,29 +32,16 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     ocp.p[m.p_sigma] = o.sigma;
     if (m.p_vref >= 0) ocp.p[m.p_vref] = o.v_ref;
     for (int k = 0; k < nt; ++k) {
-        ocp.p[m.p_sm + k] = o.Sm;
-        ocp.p[m.p_smf + k] = o.Smf;
+        ocp.p[m.p_sm + k] = o.sm(m, k);
+        ocp.p[m.p_smf + k] = o.smf(m, k);
+        ocp.p[m.p_sh + k] = o.sh(m, k);
     }
-    for (int k = 0; k <= nt; ++k) ocp.p[m.p_sh + k] = o.Sh;
+    ocp.p[m.p_sh + nt] = o.Sh;  // the waist's
     for (int i = 0; i < nu; ++i) ocp.p[m.p_su + i] = o.Su;
     for (const WallHold& h : wall) ocp.holds.insert(ocp.holds.end(), {h.x, h.y, h.s, static_cast<double>(h.mask)});
 
-    // A climber starts on holds: each tip on the hold nearest to it in the nominal
-    // pose unless the caller names them (from the nominal pose itself the tips need
-    // a fraction of a second to fall into their wells, with nothing holding).
-    std::vector<int> start = o.start_holds;
-    if (start.empty() && o.start_on_holds) {
-        std::vector<double> nominal_tips(2 * nt);
-        m.tips(m.x_nominal, nominal_tips.data());
-        for (int k = 0; k < nt; ++k) {
-            const int best = nearest_hold(wall, k, nominal_tips.data());
-            if (best < 0) throw std::invalid_argument("climb: no hold on the wall that limb " + std::to_string(k) + " may use");
-            start.push_back(best);
-        }
-    }
-    if (!start.empty() && static_cast<int>(start.size()) != nt)
-        throw std::invalid_argument("climb: start_holds needs one hold per limb");
-    std::vector<double> x = start.empty() ? std::vector<double>(m.x_nominal, m.x_nominal + nx) : start_pose(m, wall, start);
+    const StartPose start = fit_start_pose(m, wall, o.start_holds, o.start_on_holds);
+    std::vector<double> x = start.x;
     if (o.start_perturbation > 0) {
         std::mt19937_64 rng(o.seed);
         std::uniform_real_distribution<double> d(-o.start_perturbation, o.start_perturbation);
@@ -124,6 +83,16 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
 
     ClimbResult r;
     r.solver_version = solver->version();
+    r.start_holds = start.holds;
+    r.start_residuals = start.residuals;
+    for (double d : start.residuals) r.start_off_holds += d > o.start_tolerance;
+    std::vector<HoldPoint> points;
+    for (const WallHold& h : wall) points.push_back({h.id, h.x, h.y});
+    MetricsOptions mo = o.metrics;
+    mo.goal_height = o.goal_height;
+    HoldingTracker holding(points, nt, mo);
+    bool supported = false;  // min_support reached at some time
+    double below_since = std::numeric_limits<double>::quiet_NaN();
     std::vector<ClimbSample> samples;
     std::vector<double> plan, u(nu);
     int plan_age = 0;
@@ -134,6 +103,20 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         t = step * o.dt_ctrl;
         samples.push_back({t, tips, x[m.nlinks + 1]});
         if (x[m.nlinks + 1] >= o.goal_height || step == steps) break;
+        // A climb needs support: once established, a run that has fewer than
+        // min_support limbs holding for longer than support_grace has fallen.
+        holding.update(tips.data());
+        if (holding.support() >= o.min_support) {
+            supported = true;
+            below_since = std::numeric_limits<double>::quiet_NaN();
+        } else if (supported) {
+            if (std::isnan(below_since)) below_since = t;
+            if (t - below_since > o.support_grace + 1e-9) {
+                r.status = "lost_support";
+                r.lost_support_time = below_since;
+                break;
+            }
+        }
 
         for (int k = 0; k <= nt; ++k) ocp.p[m.p_qh + k] = qh[k];
         rule->update({t, x.data(), tips.data(), qh.data()}, ocp);
@@ -152,7 +135,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         } else {
             // Keep the previous plan, shifted by the updates since it was made.
             ++r.solver_failures;
-            if (r.status.empty()) r.status = to_string(st.status);
+            if (r.first_failure.empty()) r.first_failure = to_string(st.status);
             ++plan_age;
         }
         const int stage = std::min(static_cast<int>(plan_age * o.dt_ctrl / ocp.stage_length()), o.stages - 1);
@@ -181,10 +164,6 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         tips.swap(tips_next);
     }
 
-    std::vector<HoldPoint> points;
-    for (const WallHold& h : wall) points.push_back({h.id, h.x, h.y});
-    MetricsOptions mo = o.metrics;
-    mo.goal_height = o.goal_height;
     r.metrics = climb_metrics(samples, points, nt, mo);
     r.solve_time = solve_time_stats(r.solve_seconds, o.dt_ctrl);
     r.mean_iterations = r.updates ? static_cast<double>(iterations) / r.updates : 0.0;

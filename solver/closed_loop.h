@@ -7,6 +7,7 @@
 // rule's (solver/release/: `patent`, `arbitrated`), called once per update.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,7 +41,15 @@ struct ClimbResult {
     int solver_failures = 0;            // updates whose status was a failure
     double mean_iterations = 0.0;
     double final_cost = 0.0;            // the cost J of the last update's plan
-    std::string status;                 // "climbed", "time_limit", or the first failure
+    // How the run ended: "climbed", "time_limit", "lost_support", or "plant_failed: ..."
+    // (the plant could not be integrated); the first failed update, if any, is
+    // first_failure (the loop kept its previous plan then and went on).
+    std::string status;
+    std::string first_failure;
+    double lost_support_time = std::numeric_limits<double>::quiet_NaN();  // s: when support fell for good
+    std::vector<int> start_holds;       // per tip, index into the wall (-1: nominal pose)
+    std::vector<double> start_residuals;  // per tip: fitted tip to its start hold (m); empty: nominal pose
+    int start_off_holds = 0;            // tips whose residual exceeds start_tolerance
     std::string solver_version;         // Optimizer::version() of the closed loop's optimiser
     std::vector<ClimbTraceRow> trace;
 };

@@ -16,10 +16,10 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kGraspTimeTolerance = 1e-9;  // s
 
-// Index into `holds` of the hold tip (x, y) holds, or -1.
-int held_hold(double x, double y, const std::vector<HoldPoint>& holds, double r_grasp) {
+// Index into `holds` of the nearest hold within sqrt(r2) of (x, y), or -1.
+int nearest_within(double x, double y, const std::vector<HoldPoint>& holds, double r2, double* d2_out) {
   int best = -1;
-  double best_d2 = r_grasp * r_grasp;
+  double best_d2 = r2;
   for (std::size_t j = 0; j < holds.size(); ++j) {
     const double dx = x - holds[j].x;
     const double dy = y - holds[j].y;
@@ -30,6 +30,7 @@ int held_hold(double x, double y, const std::vector<HoldPoint>& holds, double r_
       best_d2 = d2;
     }
   }
+  *d2_out = best_d2;
   return best;
 }
 
@@ -52,11 +53,44 @@ double quantile_sorted_exact(const std::vector<double>& sorted, long long num, l
 
 }  // namespace
 
+HoldingTracker::HoldingTracker(const std::vector<HoldPoint>& holds, int ntips, const MetricsOptions& options)
+    : holds_(holds), held_(static_cast<std::size_t>(std::max(ntips, 0)), -1) {
+  if (!(options.r_grasp >= 0.0)) throw std::invalid_argument("climb_metrics: r_grasp must be >= 0");
+  const double r_release = std::isnan(options.r_release) ? options.r_grasp : options.r_release;
+  if (!(r_release >= options.r_grasp)) throw std::invalid_argument("climb_metrics: r_release must be >= r_grasp");
+  r_grasp2_ = options.r_grasp * options.r_grasp;
+  r_release2_ = r_release * r_release;
+}
+
+const std::vector<int>& HoldingTracker::update(const double* tip_xy) {
+  for (std::size_t k = 0; k < held_.size(); ++k) {
+    const double x = tip_xy[2 * k], y = tip_xy[2 * k + 1];
+    double d2_new = 0.0;
+    const int grasped = nearest_within(x, y, holds_, r_grasp2_, &d2_new);
+    int& h = held_[k];
+    if (h >= 0) {
+      const double dx = x - holds_[static_cast<std::size_t>(h)].x, dy = y - holds_[static_cast<std::size_t>(h)].y;
+      const double d2 = dx * dx + dy * dy;
+      if (!(d2 <= r_release2_)) h = grasped;                  // let go (or straight onto another)
+      else if (grasped >= 0 && grasped != h && d2_new < d2) h = grasped;  // onto a nearer hold
+    } else {
+      h = grasped;
+    }
+  }
+  return held_;
+}
+
+int HoldingTracker::support() const {
+  int n = 0;
+  for (int h : held_) n += h >= 0;
+  return n;
+}
+
 ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
                            const std::vector<HoldPoint>& holds, int ntips,
                            const MetricsOptions& options) {
   if (ntips < 0) throw std::invalid_argument("climb_metrics: ntips < 0");
-  if (!(options.r_grasp >= 0.0)) throw std::invalid_argument("climb_metrics: r_grasp must be >= 0");
+  HoldingTracker tracker(holds, ntips, options);
   if (std::isnan(options.t_grasp_min)) throw std::invalid_argument("climb_metrics: t_grasp_min is NaN");
   const std::size_t n = samples.size();
   const std::size_t nt = static_cast<std::size_t>(ntips);
@@ -93,10 +127,10 @@ ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
 
   // Which hold (index into holds, -1: none) each tip holds at each sample.
   std::vector<int> held(n * nt, -1);  // held[i * nt + k]
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < nt; ++k)
-      held[i * nt + k] =
-          held_hold(samples[i].tip_xy[2 * k], samples[i].tip_xy[2 * k + 1], holds, options.r_grasp);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<int>& h = tracker.update(samples[i].tip_xy.data());
+    std::copy(h.begin(), h.end(), held.begin() + static_cast<std::ptrdiff_t>(i * nt));
+  }
 
   // Holding intervals -> grasps, per limb.
   std::vector<std::vector<int>> grasp_hold_index(nt);  // per limb, index into holds

@@ -9,9 +9,14 @@
 //   period, dt_{n-1} = dt_{n-2} (sample-and-hold). A single sample has dt = 0. Sample
 //   times must be finite and non-decreasing (equal times give zero-duration samples).
 //   The run's duration is the sum of the dt_i.
-// * Holding. Tip k holds hold j at a sample when |p_k - h_j| <= r_grasp (Euclidean, in
-//   the wall plane, boundary included). If several holds qualify, the nearest one; an
-//   exact tie goes to the hold listed first. A tip with a NaN coordinate holds nothing.
+// * Holding, with hysteresis. A tip that holds nothing starts holding hold j at a sample
+//   when |p_k - h_j| <= r_grasp (Euclidean, in the wall plane, boundary included); if
+//   several holds qualify, the nearest one (an exact tie goes to the hold listed first).
+//   It keeps holding j while |p_k - h_j| <= r_release (>= r_grasp), so a tip hovering at
+//   the edge of r_grasp holds on instead of letting go and grasping again at every
+//   re-entry; it moves to another hold without letting go when that hold is within
+//   r_grasp and nearer than j. r_release NaN (the default) means r_release = r_grasp,
+//   no hysteresis. A tip with a NaN coordinate holds nothing.
 // * Holding interval: a maximal run of consecutive samples in which tip k holds the same
 //   hold. Moving straight from one hold to another (without a sample holding nothing)
 //   ends one interval and starts the next. start = t of the first sample, end = t of the
@@ -42,7 +47,8 @@
 //   downward_regrasps = 0, max_limbs_in_flight = 0, duration = 0.
 //
 // Invalid input throws std::invalid_argument: ntips < 0, a tip_xy of size != 2*ntips,
-// r_grasp negative or NaN, t_grasp_min NaN, a non-finite or decreasing sample time.
+// r_grasp negative or NaN, r_release below r_grasp, t_grasp_min NaN, a non-finite or
+// decreasing sample time.
 #pragma once
 
 #include <limits>
@@ -64,6 +70,7 @@ struct ClimbSample {
 
 struct MetricsOptions {
   double r_grasp = 0.05;      // m
+  double r_release = std::numeric_limits<double>::quiet_NaN();  // m, >= r_grasp; NaN: r_grasp
   double t_grasp_min = 0.1;   // s
   double goal_height = std::numeric_limits<double>::quiet_NaN();  // waist, m; NaN: no goal
 };
@@ -88,6 +95,23 @@ struct ClimbMetrics {
   double share_support_ge3 = 0.0;
   int downward_regrasps = 0;
   int max_limbs_in_flight = 0;
+};
+
+// Holding as defined above, sample by sample: the state carried between samples,
+// for a closed loop that needs support as it goes (and for climb_metrics).
+class HoldingTracker {
+public:
+  // Throws std::invalid_argument for r_grasp negative or NaN, or r_release < r_grasp.
+  HoldingTracker(const std::vector<HoldPoint>& holds, int ntips, const MetricsOptions& options);
+  // The next sample's tips (2*ntips): which hold each tip holds (index into holds, -1: none).
+  const std::vector<int>& update(const double* tip_xy);
+  const std::vector<int>& held() const { return held_; }
+  int support() const;  // limbs holding at the last sample
+
+private:
+  const std::vector<HoldPoint>& holds_;
+  double r_grasp2_, r_release2_;
+  std::vector<int> held_;
 };
 
 ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,

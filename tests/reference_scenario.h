@@ -36,6 +36,22 @@ inline std::vector<WallHold> random60_wall() {
     return wall;
 }
 
+// walls/moonboard_29901.yaml (MoonBoard 2016 problem 29901, Font 6C): a real route,
+// 0.4-0.8 m between holds; kickboard footholds for the feet only (mask 12), hands
+// start on 13 and 12, feet on 3 and 2 (indices = ids); goal 3.37 m.
+inline std::vector<WallHold> moonboard_29901_wall() {
+    std::vector<WallHold> wall;
+    int id = 0;
+    for (double y : {0.0, 0.2})
+        for (double x : {-1.0, -0.6, -0.2, 0.2, 0.6, 1.0}) wall.push_back({id++, x, y, 0.5, 12u});
+    const double route[][3] = {{-0.6, 1.17, 0.6}, {-0.2, 1.37, 0.5}, {-0.2, 1.77, 0.9}, {0.6, 2.17, 0.7}, {0.4, 2.57, 0.5},
+                               {0.6, 2.97, 0.6},  {-0.2, 2.97, 0.5}, {-0.2, 3.37, 0.5}, {-1.0, 3.77, 0.6}};
+    for (const auto& h : route) wall.push_back({id++, h[0], h[1], h[2], 15u});
+    return wall;
+}
+inline const std::vector<int> kMoonboard29901Start = {13, 12, 3, 2};
+inline constexpr double kMoonboard29901Goal = 3.37;
+
 // The reference OCP on the grid wall's 70 holds, every limb sees every hold, nonzero
 // Qh and speed rewards, Sm = Smf = Su = 1: the sample problem on which the solvers
 // are compared with one another (from the nominal pose).

@@ -404,3 +404,35 @@ TEST(ClimbCli, ImagesReportAndCompareThroughTheBinary) {
     EXPECT_EQ(same.code, 0) << same.out << same.err;
     EXPECT_EQ(run_climb_binary("compare " + quote(out) + " " + quote(dir + "/nothing"), dir).code, 2);
 }
+
+// The start pose: the grid's start holds are out of patent10's reach. A run warns
+// and records the residuals; --strict refuses it (and `walls validate --strict`
+// names the file, the hold's line and field); a wall whose start fits passes.
+TEST(ClimbCli, StartOffItsHoldsIsAWarningAndAStrictError) {
+    const std::string dir = scratch("start");
+    const std::string args = " --wall " + quote(wall("grid")) + " --set dt_ctrl=0.05 --set time_limit=0.5 --out ";
+    const Result r = run_climb_binary("run" + args + quote(dir + "/out"), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("warning: the start pose leaves 4 tip(s) off their start holds"), std::string::npos) << r.out;
+    const auto runs = rows_of(dir + "/out/runs.csv");
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].at("start_off_holds"), "4");
+    EXPECT_EQ(std::count(runs[0].at("start_residuals_m").begin(), runs[0].at("start_residuals_m").end(), ';'), 3);
+    EXPECT_EQ(runs[0].at("lost_support_s"), "");
+
+    const Result strict = run_climb_binary("run --strict" + args + quote(dir + "/strict"), dir);
+    EXPECT_EQ(strict.code, 2);
+    EXPECT_NE(strict.err.find(wall("grid") + ":"), std::string::npos) << strict.err;
+    EXPECT_NE(strict.err.find("right_hand of robot patent10 starts 41 mm from its start hold 33"), std::string::npos) << strict.err;
+    EXPECT_FALSE(fs::exists(dir + "/strict/runs.csv")) << "nothing run";
+    const Result loose = run_climb_binary("run --strict --set start_tolerance=0.05" + args + quote(dir + "/loose"), dir);
+    EXPECT_EQ(loose.code, 0) << loose.err;
+
+    const Result v = run_climb_binary("walls validate --strict " + quote(wall("grid")), dir);
+    EXPECT_EQ(v.code, 2);
+    // The nearest hold of the right hand in the nominal pose is hold 33 (x 0.3, y 1.8),
+    // listed at line 13 + 33 of walls/grid.yaml.
+    EXPECT_NE(v.err.find(wall("grid") + ":46: holds[33]:"), std::string::npos) << v.err;
+    EXPECT_EQ(run_climb_binary("walls validate " + quote(wall("grid")), dir).code, 0);
+    EXPECT_EQ(run_climb_binary("walls validate --strict " + quote(wall("random60")), dir).code, 0);
+}

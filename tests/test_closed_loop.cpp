@@ -10,6 +10,8 @@
 
 #include "climbmpc/model.h"
 #include "solver/closed_loop.h"
+#include "solver/metrics.h"
+#include "solver/start_pose.h"
 #include "reference_scenario.h"
 
 using namespace climb::solver;
@@ -51,7 +53,8 @@ TEST(ClosedLoop, FailingSolverIsReportedAndTheRunEnds) {
     const ClimbResult r = climb::solver::climb(*m, grid_wall(), o);
     EXPECT_EQ(r.updates, 20);
     EXPECT_EQ(r.solver_failures, r.updates);
-    EXPECT_EQ(r.status, "non_finite");
+    EXPECT_EQ(r.first_failure, "non_finite");
+    EXPECT_EQ(r.status, "time_limit");
     EXPECT_FALSE(r.metrics.climbed);
     EXPECT_NEAR(r.metrics.best_height, m->x_nominal[m->nlinks + 1], 1e-12) << "with no plan the robot stays";
 }
@@ -104,4 +107,97 @@ TEST(ClosedLoop, LaggingPlantStillClimbsHoldByHold) {
     EXPECT_GE(r.metrics.share_support_ge3, 0.85);
     EXPECT_GE(r.metrics.support_min, 2);
     EXPECT_EQ(r.metrics.downward_regrasps, 0);
+}
+
+// A climb needs support. On a MoonBoard route (holds 0.4-0.8 m apart) the patent's
+// rule winds up every Qh, then throws the body up the wall with every limb off its
+// hold (spec section 7's frog): without gravity the body floats towards the goal,
+// and that is no climb.
+TEST(ClosedLoop, FloatingClimbIsLostSupport) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    ClimbOptions o;
+    o.release = "patent";
+    o.dt_ctrl = 0.05;
+    o.goal_height = kMoonboard29901Goal;
+    o.start_holds = kMoonboard29901Start;
+    o.record_trace = true;
+    const std::vector<WallHold> wall = moonboard_29901_wall();
+    const ClimbResult r = climb::solver::climb(*m, wall, o);
+    EXPECT_EQ(r.status, "lost_support");
+    EXPECT_FALSE(r.metrics.climbed);
+    ASSERT_TRUE(std::isfinite(r.lost_support_time));
+    // Replayed from the trace: support held at first, and fell below two for good
+    // at lost_support_time, more than support_grace before the run ended.
+    std::vector<HoldPoint> points;
+    for (const WallHold& h : wall) points.push_back({h.id, h.x, h.y});
+    HoldingTracker holding(points, m->ntips, o.metrics);
+    double last_supported = -1.0;
+    for (const ClimbTraceRow& row : r.trace)
+        if (holding.update(row.tips.data()), holding.support() >= 2) last_supported = row.t;
+    EXPECT_GT(last_supported, 0.0) << "it held on at first";
+    EXPECT_NEAR(r.lost_support_time, last_supported + o.dt_ctrl, 1e-9);
+    EXPECT_GT(r.trace.back().t - r.lost_support_time, o.support_grace - o.dt_ctrl - 1e-9);
+    // With the support rule off, the same loop floats on, higher than where it fell.
+    o.min_support = 0;
+    o.record_trace = false;
+    const ClimbResult floating = climb::solver::climb(*m, wall, o);
+    EXPECT_NE(floating.status, "lost_support");
+    EXPECT_LT(floating.metrics.support_min, 2);
+    EXPECT_GT(floating.metrics.best_height, r.metrics.best_height);
+}
+
+// The grid's start holds (nearest the nominal tips) are out of patent10's reach:
+// the fitted pose leaves every tip 40-42 mm short, and the run says so.
+TEST(StartPose, GridStartHoldsAreOutOfReachAndReported) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    const StartPose p = fit_start_pose(*m, grid_wall(), {}, true);
+    ASSERT_EQ(p.residuals.size(), 4u);
+    for (double d : p.residuals) {
+        EXPECT_GT(d, 0.035);
+        EXPECT_LT(d, 0.045);
+    }
+    // A reachable start (the nominal tips moved 3 cm, each its own way) is met exactly.
+    std::vector<double> tips(2 * m->ntips);
+    m->tips(m->x_nominal, tips.data());
+    std::vector<WallHold> reachable;
+    for (int k = 0; k < m->ntips; ++k)
+        reachable.push_back({k, tips[2 * k] + 0.03 * std::cos(k), tips[2 * k + 1] + 0.03 * std::sin(k), 0.8, 15u});
+    const StartPose q = fit_start_pose(*m, reachable, {0, 1, 2, 3}, true);
+    for (double d : q.residuals) EXPECT_LT(d, 1e-6);
+    // The nominal pose, on request, is the nominal pose.
+    const StartPose nominal = fit_start_pose(*m, grid_wall(), {}, false);
+    EXPECT_TRUE(nominal.residuals.empty());
+    EXPECT_EQ(nominal.x, std::vector<double>(m->x_nominal, m->x_nominal + m->nx));
+
+    ClimbOptions o;
+    o.dt_ctrl = 0.05;
+    o.time_limit = 0.2;
+    const ClimbResult r = climb::solver::climb(*m, grid_wall(), o);
+    EXPECT_EQ(r.start_off_holds, 4);
+    EXPECT_EQ(r.start_residuals, p.residuals);
+    o.start_tolerance = 0.05;
+    EXPECT_EQ(climb::solver::climb(*m, grid_wall(), o).start_off_holds, 0);
+}
+
+// Per-limb weights: a limb's own value, else its group's (hands, feet), else the common one.
+TEST(ClimbOptions, PerLimbWeightsTakeTheMostSpecificValue) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    ClimbOptions o;
+    o.Sm = 3;
+    o.Sm_limbs.feet = 2;
+    o.Sm_limbs.per_limb = {std::nan(""), 7, std::nan(""), 5};
+    // patent10: tips 0, 1 hands, 2, 3 feet.
+    EXPECT_EQ(o.sm(*m, 0), 3);
+    EXPECT_EQ(o.sm(*m, 1), 7);
+    EXPECT_EQ(o.sm(*m, 2), 2);
+    EXPECT_EQ(o.sm(*m, 3), 5);
+    EXPECT_EQ(o.smf(*m, 2), o.Smf);
+    o.Sh_limbs.hands = 4;
+    EXPECT_EQ(o.sh(*m, 0), 4);
+    EXPECT_EQ(o.sh(*m, 3), o.Sh);
+    o.Smf_limbs.per_limb = {1, 2};  // not one per limb
+    EXPECT_THROW(climb::solver::climb(*m, grid_wall(), o), std::invalid_argument);
 }

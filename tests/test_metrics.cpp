@@ -101,14 +101,18 @@ TEST(ClimbMetrics, TwoHoldsWithinReachChooseTheNearest) {
     return std::pair<double, double>{x, 0.0};
   });
   const ClimbMetrics m = climb_metrics(s, {H1, H2}, 1, MetricsOptions{});
-  // The tie goes to the hold listed first.
-  EXPECT_EQ(m.hold_sequence[0], (std::vector<int>{1, 2, 1}));
-  ASSERT_EQ(m.grasps.size(), 3u);
+  // A holding tip moves only to a strictly nearer hold: at the tie it stays on H2,
+  // whichever is listed first, and samples 20..59 are one interval on H2.
+  EXPECT_EQ(m.hold_sequence[0], (std::vector<int>{1, 2}));
+  ASSERT_EQ(m.grasps.size(), 2u);
   EXPECT_NEAR(m.grasps[1].start, 0.2, 1e-12);
-  EXPECT_NEAR(m.grasps[1].end, 0.4, 1e-12);
+  EXPECT_NEAR(m.grasps[1].end, 0.6, 1e-12);
   const ClimbMetrics swapped = climb_metrics(s, {H2, H1}, 1, MetricsOptions{});
-  // Listed first, H2 wins the tie: samples 20..59 are one interval on H2.
   EXPECT_EQ(swapped.hold_sequence[0], (std::vector<int>{1, 2}));
+  // A tip that starts holding at a tie takes the hold listed first.
+  const auto tie = history(20, 1, [&](int, int) { return std::pair<double, double>{0.02, 0.0}; });
+  EXPECT_EQ(climb_metrics(tie, {H1, H2}, 1, MetricsOptions{}).hold_sequence[0], std::vector<int>{1});
+  EXPECT_EQ(climb_metrics(tie, {H2, H1}, 1, MetricsOptions{}).hold_sequence[0], std::vector<int>{2});
 }
 
 TEST(ClimbMetrics, GraspRadiusBoundaryIsIncluded) {
@@ -226,6 +230,52 @@ TEST(ClimbMetrics, SlidingToALowerNeighbourWithoutLettingGoIsNotARegrasp) {
   const ClimbMetrics r = climb_metrics(release, holds, 1, MetricsOptions{});
   EXPECT_EQ(r.hold_sequence[0], (std::vector<int>{1, 2}));
   EXPECT_EQ(r.downward_regrasps, 1);
+}
+
+// Hysteresis: a foot hovering at the edge of r_grasp (4.5 to 6.5 cm from its hold,
+// back and forth every 0.15 s) re-enters r_grasp again and again. Without a release
+// radius every re-entry is a new grasp of the same hold; with r_release = 8 cm the
+// foot holds on and its sequence reads the hold once.
+TEST(ClimbMetrics, HoveringTipGraspsItsHoldOnceWithHysteresis) {
+  const HoldPoint H{5, 0.0, 0.0};
+  const auto s = history(300, 1, [&](int i, int) {
+    const double d = (i / 15) % 2 == 0 ? 0.045 : 0.065;
+    return std::pair<double, double>{0.0, d};
+  });
+  MetricsOptions plain;  // r_release NaN: no hysteresis
+  const ClimbMetrics m0 = climb_metrics(s, {H}, 1, plain);
+  EXPECT_EQ(m0.hold_sequence[0], (std::vector<int>(10, 5))) << "every re-entry counted without hysteresis";
+  EXPECT_EQ(m0.support_min, 0);
+  MetricsOptions o;
+  o.r_release = 0.08;
+  const ClimbMetrics m = climb_metrics(s, {H}, 1, o);
+  EXPECT_EQ(m.hold_sequence[0], std::vector<int>{5});
+  ASSERT_EQ(m.grasps.size(), 1u);
+  EXPECT_DOUBLE_EQ(m.grasps[0].start, 0.0);
+  EXPECT_NEAR(m.grasps[0].end, 3.0, 1e-12);
+  EXPECT_EQ(m.support_min, 1);
+  // Beyond r_release it lets go; a tip never within r_grasp never holds.
+  const auto leaves = history(100, 1, [&](int i, int) { return std::pair<double, double>{0.0, i < 50 ? 0.0 : 0.081}; });
+  const ClimbMetrics ml = climb_metrics(leaves, {H}, 1, o);
+  ASSERT_EQ(ml.grasps.size(), 1u);
+  EXPECT_NEAR(ml.grasps[0].end, 0.5, 1e-12);
+  const auto outside = history(100, 1, [&](int, int) { return std::pair<double, double>{0.0, 0.06}; });
+  EXPECT_TRUE(climb_metrics(outside, {H}, 1, o).grasps.empty());
+}
+
+// With hysteresis a tip still moves straight from one hold to a nearer one without
+// letting go: within r_grasp of the new hold and nearer to it than to the old.
+TEST(ClimbMetrics, HysteresisStillMovesOntoANearerHold) {
+  const HoldPoint A{1, 0.0, 0.0}, B{2, 0.0, 0.07};
+  MetricsOptions o;
+  o.r_release = 0.08;
+  const auto s = history(100, 1, [&](int i, int) { return std::pair<double, double>{0.0, i < 50 ? 0.0 : 0.066}; });
+  const ClimbMetrics m = climb_metrics(s, {A, B}, 1, o);
+  EXPECT_EQ(m.hold_sequence[0], (std::vector<int>{1, 2}));
+  EXPECT_EQ(m.support_min, 1);
+  MetricsOptions bad;
+  bad.r_release = 0.04;  // below r_grasp
+  EXPECT_THROW(climb_metrics(s, {A, B}, 1, bad), std::invalid_argument);
 }
 
 TEST(ClimbMetrics, ClimbTimeIsTheFirstCrossing) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "solver/limbs.h"
+
 namespace climb::solver {
 
 // The release arbitration of spec section 8, as state carried between updates:
@@ -71,9 +73,9 @@ void ArbitratedRelease::update(const LoopState& s, Ocp& ocp) {
         // alone lifts the body between the holds.
         const bool searching = k == flying_ && t - since_ < o_.regrasp_timeout;
         const double w = searching ? 1.0 : o_.holding_weight;
-        ocp.p[m_.p_sm + k] = o_.Sm * w;
-        ocp.p[m_.p_smf + k] = o_.Smf * w;
-        ocp.p[m_.p_sh + k] = searching ? o_.Sh : 0.0;
+        ocp.p[m_.p_sm + k] = o_.sm(m_, k) * w;
+        ocp.p[m_.p_smf + k] = o_.smf(m_, k) * w;
+        ocp.p[m_.p_sh + k] = searching ? o_.sh(m_, k) : 0.0;
     }
 }
 
@@ -92,14 +94,6 @@ bool ArbitratedRelease::reachable(int k, int j) const {
     return d <= o_.reach_fraction * reach_[k];
 }
 
-// Tips whose link chain starts at a link pointing down in the nominal pose are
-// feet: their field is limited to holds below the waist.
-bool ArbitratedRelease::is_foot(int k) const {
-    int link = m_.tip_link[k];
-    while (m_.link_parent[link] >= 0) link = m_.link_parent[link];
-    return m_.x_nominal[link] < 0;
-}
-
 double ArbitratedRelease::distance(int k, const double* tips, int j) const {
     return std::hypot(tips[2 * k] - wall_[j].x, tips[2 * k + 1] - wall_[j].y);
 }
@@ -113,7 +107,7 @@ bool ArbitratedRelease::free_hold(int j, int self) const {
 // A hold limb k may reach for when it lets go of hold `left`.
 bool ArbitratedRelease::candidate(int k, int j, int left, double waist_y) const {
     const bool above = wall_[j].y > wall_[left].y + 1e-9;
-    const bool foot_ok = !is_foot(k) || wall_[j].y < waist_y;
+    const bool foot_ok = !is_foot(m_, k) || wall_[j].y < waist_y;
     return j != left && above && foot_ok && free_hold(j, k) && reachable(k, j);
 }
 
@@ -163,7 +157,7 @@ void ArbitratedRelease::detect_grasp(double t, const double* tips, double waist_
         for (std::size_t i = 0; i < wall_.size(); ++i) {
             const int h = static_cast<int>(i);
             if (wall_[i].y < wall_[left_].y - 1e-9 || !free_hold(h, k) || !((wall_[i].mask >> k) & 1u)) continue;
-            if (h != left_ && ((is_foot(k) && wall_[i].y >= waist_y) || !reachable(k, h))) continue;
+            if (h != left_ && ((is_foot(m_, k) && wall_[i].y >= waist_y) || !reachable(k, h))) continue;
             const double d = distance(k, tips, h);
             if (d < best_d) {
                 best_d = d;

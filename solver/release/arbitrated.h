@@ -34,7 +34,6 @@ private:
     std::vector<double> points_;   // link_points of the current state
 
     bool reachable(int k, int j) const;
-    bool is_foot(int k) const;
     double distance(int k, const double* tips, int j) const;
     bool free_hold(int j, int self) const;
     bool candidate(int k, int j, int left, double waist_y) const;
