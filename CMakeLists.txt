@@ -32,6 +32,9 @@ find_package(CLI11 REQUIRED)
 # Generated code lives here, in the build tree only.
 set(CLIMB_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 
+# Small pieces shared by libraries that do not otherwise know each other (common/):
+# below everything else.
+add_subdirectory(common)
 add_subdirectory(codegen)
 add_subdirectory(solver)
 # Wall files and the `climb` command's pieces.

@@ -19,7 +19,7 @@ add_library(climb_reports STATIC
   report_command.cpp)
 target_include_directories(climb_reports PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(climb_reports PUBLIC climb_walls nlohmann_json::nlohmann_json CLI11::CLI11
-                      PRIVATE climb_csv fmt::fmt PkgConfig::PLPLOT)
+                      PRIVATE climb_common climb_csv fmt::fmt PkgConfig::PLPLOT)
 # `climb report` and `climb compare` are subcommands of the `climb` program (cli/main.cpp
 # calls add_report_commands).
 target_link_libraries(climb PRIVATE climb_reports)

@@ -5,15 +5,14 @@
 #include <limits>
 #include <numeric>
 
+#include "common/quantile.h"
+
 namespace climb::reports {
 
 double quantile(std::vector<double> s, double q) {
     if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
     std::sort(s.begin(), s.end());
-    const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(s.size() - 1);
-    const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-    const std::size_t hi = std::min(lo + 1, s.size() - 1);
-    return s[lo] + (pos - static_cast<double>(lo)) * (s[hi] - s[lo]);
+    return common::quantile_sorted(s, std::clamp(q, 0.0, 1.0));
 }
 
 MannWhitney mann_whitney_u(const std::vector<double>& x, const std::vector<double>& y) {

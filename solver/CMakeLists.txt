@@ -12,7 +12,7 @@ add_library(climb_solver STATIC
   metrics.cpp
   nlopt_optimizer.cpp)
 target_include_directories(climb_solver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(climb_solver PUBLIC Eigen3::Eigen)
+target_link_libraries(climb_solver PUBLIC Eigen3::Eigen PRIVATE climb_common)
 
 # SUNDIALS (Debian's libsundials-dev ships SUNDIALSConfig.cmake) for the `cvodes` integrator.
 # The shared cvodes target does not carry its dependencies: name them all.

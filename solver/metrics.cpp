@@ -9,6 +9,8 @@
 #include <tuple>
 #include <utility>
 
+#include "common/quantile.h"
+
 namespace climb::solver {
 
 namespace {
@@ -36,18 +38,6 @@ int held_hold(double x, double y, const std::vector<HoldPoint>& holds, double r_
 double ratio(double num, double den) {
   if (den == 0.0) return std::numeric_limits<double>::infinity();
   return num / den;
-}
-
-// Type-7 quantile of sorted values at h = num (n - 1) / den, exactly positioned.
-double quantile_sorted_exact(const std::vector<double>& sorted, long long num, long long den) {
-  const long long n = static_cast<long long>(sorted.size());
-  const long long scaled = num * (n - 1);
-  const long long lo = scaled / den;
-  const double frac = static_cast<double>(scaled % den) / static_cast<double>(den);
-  if (lo + 1 >= n || frac == 0.0) return sorted[static_cast<std::size_t>(lo)];
-  const double a = sorted[static_cast<std::size_t>(lo)];
-  const double b = sorted[static_cast<std::size_t>(lo + 1)];
-  return a + frac * (b - a);
 }
 
 }  // namespace
@@ -172,13 +162,7 @@ double quantile_linear(std::vector<double> values, double q) {
     if (std::isnan(v)) throw std::invalid_argument("quantile_linear: NaN value");
   if (values.empty()) return kNaN;
   std::sort(values.begin(), values.end());
-  const double h = q * static_cast<double>(values.size() - 1);
-  const double lo_d = std::floor(h);
-  const std::size_t lo = static_cast<std::size_t>(lo_d);
-  if (lo + 1 >= values.size()) return values.back();
-  const double frac = h - lo_d;
-  if (frac == 0.0) return values[lo];
-  return values[lo] + frac * (values[lo + 1] - values[lo]);
+  return common::quantile_sorted(values, q);
 }
 
 SolveTimeStats solve_time_stats(const std::vector<double>& seconds, double dt_ctrl) {
@@ -195,8 +179,8 @@ SolveTimeStats solve_time_stats(const std::vector<double>& seconds, double dt_ct
   double sum = 0.0;
   for (double v : ms) sum += v;
   st.mean = sum / static_cast<double>(ms.size());
-  st.median = quantile_sorted_exact(ms, 1, 2);
-  st.p95 = quantile_sorted_exact(ms, 95, 100);
+  st.median = common::quantile_sorted(ms, 1, 2);
+  st.p95 = common::quantile_sorted(ms, 95, 100);
   st.max = ms.back();
   st.realtime_factor = ratio(dt_ctrl * 1e3, st.median);
   st.realtime_factor_p95 = ratio(dt_ctrl * 1e3, st.p95);
