@@ -15,6 +15,8 @@
 #include <sstream>
 #include <utility>
 
+#include "common/edit_distance.h"
+
 namespace climb::walls {
 
 std::string WallIssue::to_string() const {
@@ -37,21 +39,6 @@ constexpr double kSameSpot = 1e-3;  // m
 const std::initializer_list<const char*> kTopKeys = {
     "name", "description", "width", "height", "goal_height", "sigma", "start", "generator", "holds"};
 const std::initializer_list<const char*> kHoldKeys = {"id", "x", "y", "stability", "limbs"};
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t above = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
 
 std::string join(std::initializer_list<const char*> names) {
     std::string out;
@@ -169,7 +156,7 @@ private:
                 std::string best;
                 std::size_t best_distance = std::numeric_limits<std::size_t>::max();
                 for (const char* a : allowed) {
-                    const std::size_t d = edit_distance(key, a);
+                    const std::size_t d = common::edit_distance(key, std::string(a));
                     if (d < best_distance) best_distance = d, best = a;
                 }
                 const bool close = best_distance <= 2 && best_distance < key.size();

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
+#include "common/edit_distance.h"
 #include "common/quantile.h"
 
 namespace climb::reports {
@@ -49,21 +49,7 @@ MannWhitney mann_whitney_u(const std::vector<double>& x, const std::vector<doubl
     return r;
 }
 
-std::size_t edit_distance(const std::vector<int>& a, const std::vector<int>& b) {
-    // One row of the Wagner-Fischer table.
-    std::vector<std::size_t> row(b.size() + 1);
-    std::iota(row.begin(), row.end(), std::size_t{0});
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
+std::size_t edit_distance(const std::vector<int>& a, const std::vector<int>& b) { return common::edit_distance(a, b); }
 
 long first_difference(const std::vector<int>& a, const std::vector<int>& b) {
     const std::size_t n = std::min(a.size(), b.size());
