@@ -86,4 +86,20 @@ CsvFile read_csv(const std::string& path) {
     return parse_csv(s.str(), path);
 }
 
+std::vector<std::string> split_list(const std::string& field, char separator) {
+    std::vector<std::string> out;
+    if (field.empty()) return out;
+    std::string item;
+    for (char c : field) {
+        if (c == separator) {
+            out.push_back(item);
+            item.clear();
+        } else {
+            item += c;
+        }
+    }
+    out.push_back(item);
+    return out;
+}
+
 }  // namespace climb::cli

@@ -23,4 +23,8 @@ struct CsvFile {
 CsvFile read_csv(const std::string& path);
 CsvFile parse_csv(const std::string& text, const std::string& name_for_errors);
 
+// The items of a list column (runs.csv's `limbs` and `hold_sequences` are
+// `;`-separated), empty ones kept; none for an empty field.
+std::vector<std::string> split_list(const std::string& field, char separator);
+
 }  // namespace climb::cli

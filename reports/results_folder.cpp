@@ -26,22 +26,6 @@ std::string slurp(const std::string& path) {
     return s.str();
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-    std::vector<std::string> out;
-    if (s.empty()) return out;
-    std::string cur;
-    for (char c : s) {
-        if (c == sep) {
-            out.push_back(cur);
-            cur.clear();
-        } else {
-            cur += c;
-        }
-    }
-    out.push_back(cur);
-    return out;
-}
-
 std::vector<int> parse_ints(const std::string& s) {
     std::vector<int> out;
     std::istringstream in(s);
@@ -136,8 +120,8 @@ Results read_results(const std::string& dir) {
         r.support_min = to_int(r.get("support_min"));
         r.updates = to_int(r.get("updates"));
         r.solver_failures = to_int(r.get("solver_failures"));
-        r.limbs = split(r.get("limbs"), ';');
-        for (const std::string& seq : split(r.get("hold_sequences"), ';')) r.hold_sequences.push_back(parse_ints(seq));
+        r.limbs = climb::cli::split_list(r.get("limbs"), ';');
+        for (const std::string& seq : climb::cli::split_list(r.get("hold_sequences"), ';')) r.hold_sequences.push_back(parse_ints(seq));
         r.hold_sequences.resize(std::max(r.hold_sequences.size(), r.limbs.size()));
         res.runs.push_back(std::move(r));
     }

@@ -25,21 +25,6 @@ double number(const std::string& text, const std::string& what) {
     return v;
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-    std::vector<std::string> out;
-    std::string cur;
-    for (char c : s) {
-        if (c == sep) {
-            out.push_back(cur);
-            cur.clear();
-        } else {
-            cur += c;
-        }
-    }
-    out.push_back(cur);
-    return out;
-}
-
 cli::CsvFile read(const std::string& path) {
     try {
         return cli::read_csv(path);
@@ -189,7 +174,7 @@ Scene load_scene(const std::string& results_dir, const std::string& run_id, cons
         throw SceneError(e.what());
     }
 
-    s.limbs = split(s.get("limbs"), ';');
+    s.limbs = cli::split_list(s.get("limbs"), ';');
     if (s.get("limbs").empty()) throw SceneError("run " + run_id + ": no limbs in runs.csv");
     s.sigma = s.get("sigma").empty() ? s.wall.sigma.value_or(100.0) : number(s.get("sigma"), "runs.csv sigma");
     s.goal_height = s.get("goal_height").empty() ? s.wall.goal_height : number(s.get("goal_height"), "runs.csv goal_height");
