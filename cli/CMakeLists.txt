@@ -9,7 +9,7 @@ target_compile_definitions(climb_walls PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURC
 # xxHash (Debian libxxhash-dev) ships a pkg-config file, no CMake package.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-target_link_libraries(climb_walls PUBLIC yaml-cpp CLI11::CLI11 PRIVATE PkgConfig::XXHASH)
+target_link_libraries(climb_walls PUBLIC yaml-cpp CLI11::CLI11 PRIVATE climb_yaml_entry PkgConfig::XXHASH)
 
 
 # The `climb` program: runs, sweeps and the results folder (README "The climb program").

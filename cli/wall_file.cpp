@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "common/edit_distance.h"
+#include "common/yaml_entry.h"
 
 namespace climb::walls {
 
@@ -40,30 +41,10 @@ const std::initializer_list<const char*> kTopKeys = {
     "name", "description", "width", "height", "goal_height", "sigma", "start", "generator", "holds"};
 const std::initializer_list<const char*> kHoldKeys = {"id", "x", "y", "stability", "limbs"};
 
-std::string join(std::initializer_list<const char*> names) {
-    std::string out;
-    for (const char* n : names) out += (out.empty() ? "" : ", ") + std::string(n);
-    return out;
-}
+using climb::common::join;
+using Entry = climb::common::YamlEntry;
 
-std::string describe(const YAML::Node& node) {
-    switch (node.Type()) {
-        case YAML::NodeType::Null: return "nothing (null)";
-        case YAML::NodeType::Scalar:
-            return (node.Tag() == "!" ? "the quoted string '" : "'") + node.Scalar() + "'";
-        case YAML::NodeType::Sequence: return "a sequence";
-        case YAML::NodeType::Map: return "a map";
-        case YAML::NodeType::Undefined: break;
-    }
-    return "nothing";
-}
-
-// A YAML node with what a message about it must say: its field path and 1-based line.
-struct Entry {
-    YAML::Node node;
-    std::string field;
-    int line = 0;
-};
+std::string describe(const YAML::Node& node) { return climb::common::describe(node, "nothing (null)"); }
 
 // Checks one document, collecting every problem rather than stopping at the first.
 class Checker {
@@ -147,7 +128,7 @@ private:
             const int key_line = kv.first.Mark().line + 1;
             const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
             // A null value's mark is where the next token starts: its key's line is the useful one.
-            Entry value{kv.second, prefixed(prefix, key), kv.second.IsNull() ? key_line : kv.second.Mark().line + 1};
+            Entry value{kv.second, prefixed(prefix, key), climb::common::value_line(kv.second, key_line)};
             if (!kv.first.IsScalar()) {
                 report(key_line, prefix.empty() ? "<root>" : prefix, "keys must be plain names");
                 continue;
@@ -183,13 +164,12 @@ private:
     }
 
     std::optional<double> number(const Entry& e) {
-        double value = 0.0;
-        // A quoted "0.3" is a string, not a number.
-        if (!e.node.IsScalar() || e.node.Tag() == "!" || !YAML::convert<double>::decode(e.node, value)) {
+        const std::optional<double> value = climb::common::plain_number(e.node);
+        if (!value) {
             report(e, "expected a number, got " + describe(e.node));
             return std::nullopt;
         }
-        if (!std::isfinite(value)) {
+        if (!std::isfinite(*value)) {
             report(e, "must be a finite number, got " + e.node.Scalar());
             return std::nullopt;
         }
@@ -207,11 +187,8 @@ private:
     }
 
     std::optional<int> integer(const Entry& e) {
-        int value = 0;
-        if (!e.node.IsScalar() || e.node.Tag() == "!" || !YAML::convert<int>::decode(e.node, value)) {
-            report(e, "expected an integer, got " + describe(e.node));
-            return std::nullopt;
-        }
+        const std::optional<int> value = climb::common::plain_integer(e.node);
+        if (!value) report(e, "expected an integer, got " + describe(e.node));
         return value;
     }
 
@@ -225,17 +202,11 @@ private:
     }
 
     std::vector<Entry> sequence(const Entry& e) {
-        std::vector<Entry> items;
         if (!e.node.IsSequence()) {
             report(e, "expected a sequence, got " + describe(e.node));
-            return items;
+            return {};
         }
-        for (std::size_t i = 0; i < e.node.size(); ++i) {
-            const YAML::Node item = e.node[i];
-            items.push_back(Entry{item, e.field + "[" + std::to_string(i) + "]",
-                                  item.IsNull() ? e.line : item.Mark().line + 1});
-        }
-        return items;
+        return climb::common::sequence_items(e);
     }
 
     // One hold as read, with what cross-checks need to know about it.

@@ -8,7 +8,7 @@ add_library(climb_codegen_core STATIC
   src/robot_description.cpp
   src/climbing_model.cpp)
 target_include_directories(climb_codegen_core PUBLIC src)
-target_link_libraries(climb_codegen_core PUBLIC yaml-cpp)
+target_link_libraries(climb_codegen_core PUBLIC yaml-cpp PRIVATE climb_yaml_entry)
 
 add_executable(climb-codegen src/main.cpp)
 target_link_libraries(climb-codegen PRIVATE climb_codegen_core CLI11::CLI11)

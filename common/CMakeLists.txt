@@ -1,6 +1,11 @@
 # Small pieces shared by libraries that do not otherwise know each other (README
 # "Layout"). Nothing here knows robots, solvers, walls or the CLI.
 
-# Quantiles (solver metrics, reports).
+# Quantiles (solver metrics, reports), the edit distance (reports, wall files; a header).
 add_library(climb_common STATIC quantile.cpp)
 target_include_directories(climb_common PUBLIC ${PROJECT_SOURCE_DIR})
+
+# YAML messages for the wall and robot file readers (codegen may use it: it is below codegen).
+add_library(climb_yaml_entry STATIC yaml_entry.cpp)
+target_include_directories(climb_yaml_entry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(climb_yaml_entry PUBLIC yaml-cpp)

@@ -13,6 +13,8 @@
 #include <tuple>
 #include <utility>
 
+#include "common/yaml_entry.h"
+
 namespace climb::codegen {
 
 RobotFileError::RobotFileError(const std::string& file, int line, const std::string& field,
@@ -29,30 +31,15 @@ const char* const kRootField = "<root>";
 
 // A YAML node together with what an error about it must say: its dotted field
 // path and its 1-based line.
-struct Entry {
-    YAML::Node node;
-    std::string path;
-    int line = 0;
-};
+using Entry = climb::common::YamlEntry;
+using climb::common::describe;
+using climb::common::join;
 
 // The values of one YAML map, in file order.
 struct Fields {
     Entry map;
     std::vector<std::pair<std::string, Entry>> values;
 };
-
-std::string describe(const YAML::Node& node) {
-    switch (node.Type()) {
-        case YAML::NodeType::Null: return "null";
-        case YAML::NodeType::Scalar:
-            // Tag "!" marks a quoted scalar.
-            return (node.Tag() == "!" ? "the quoted string '" : "'") + node.Scalar() + "'";
-        case YAML::NodeType::Sequence: return "a sequence";
-        case YAML::NodeType::Map: return "a map";
-        case YAML::NodeType::Undefined: break;
-    }
-    return "nothing";
-}
 
 std::string format_number(double value) {
     std::ostringstream out;
@@ -72,12 +59,6 @@ bool is_identifier(const std::string& s) {
     return true;
 }
 
-std::string join(std::initializer_list<const char*> names) {
-    std::string out;
-    for (const char* name : names) out += (out.empty() ? "" : ", ") + std::string(name);
-    return out;
-}
-
 std::optional<Entry> find(const Fields& fields, const std::string& key) {
     for (const auto& [name, entry] : fields.values) {
         if (name == key) return entry;
@@ -88,7 +69,7 @@ std::optional<Entry> find(const Fields& fields, const std::string& key) {
 // The entry for `key` of a map before its value is known; a missing key is reported
 // like this, on the enclosing map's line.
 Entry at_key(const Fields& fields, const std::string& key) {
-    const std::string prefix = fields.map.path == kRootField ? "" : fields.map.path + ".";
+    const std::string prefix = fields.map.field == kRootField ? "" : fields.map.field + ".";
     return Entry{YAML::Node(), prefix + key, fields.map.line};
 }
 
@@ -113,7 +94,7 @@ public:
 
 private:
     [[noreturn]] void fail(const Entry& at, const std::string& message) const {
-        throw RobotFileError(file_, at.line, at.path, message);
+        throw RobotFileError(file_, at.line, at.field, message);
     }
 
     YAML::Node read_document() const {
@@ -147,13 +128,13 @@ private:
         for (const auto& kv : map.node) {
             const int key_line = kv.first.Mark().line + 1;
             if (!kv.first.IsScalar()) {
-                fail(Entry{kv.first, map.path, key_line}, "keys must be plain names");
+                fail(Entry{kv.first, map.field, key_line}, "keys must be plain names");
             }
             const std::string key = kv.first.Scalar();
             Entry value = at_key(result, key);
             value.node = kv.second;
             // A null value's mark is wherever the next token starts; its key's line is the useful one.
-            value.line = kv.second.IsNull() ? key_line : kv.second.Mark().line + 1;
+            value.line = climb::common::value_line(kv.second, key_line);
             if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
                 fail(value, "unknown key '" + key + "' (expected one of: " + join(allowed) + ")");
             }
@@ -171,13 +152,7 @@ private:
 
     std::vector<Entry> sequence(const Entry& seq) const {
         if (!seq.node.IsSequence()) fail(seq, "expected a sequence, got " + describe(seq.node));
-        std::vector<Entry> items;
-        for (std::size_t i = 0; i < seq.node.size(); ++i) {
-            const YAML::Node item = seq.node[i];
-            items.push_back(Entry{item, seq.path + "[" + std::to_string(i) + "]",
-                                  item.IsNull() ? seq.line : item.Mark().line + 1});
-        }
-        return items;
+        return climb::common::sequence_items(seq);
     }
 
     std::vector<Entry> nonempty_sequence(const Entry& seq) const {
@@ -201,23 +176,16 @@ private:
     }
 
     double finite(const Entry& e) const {
-        double value = 0.0;
-        // A quoted "0.3" is a string, not a number.
-        if (!e.node.IsScalar() || e.node.Tag() == "!" ||
-            !YAML::convert<double>::decode(e.node, value)) {
-            fail(e, "expected a number, got " + describe(e.node));
-        }
-        if (!std::isfinite(value)) fail(e, "must be finite, got " + e.node.Scalar());
-        return value;
+        const std::optional<double> value = climb::common::plain_number(e.node);
+        if (!value) fail(e, "expected a number, got " + describe(e.node));
+        if (!std::isfinite(*value)) fail(e, "must be finite, got " + e.node.Scalar());
+        return *value;
     }
 
     int integer(const Entry& e) const {
-        int value = 0;
-        if (!e.node.IsScalar() || e.node.Tag() == "!" ||
-            !YAML::convert<int>::decode(e.node, value)) {
-            fail(e, "expected an integer, got " + describe(e.node));
-        }
-        return value;
+        const std::optional<int> value = climb::common::plain_integer(e.node);
+        if (!value) fail(e, "expected an integer, got " + describe(e.node));
+        return *value;
     }
 
     std::pair<double, double> pair(const Entry& e) const {
