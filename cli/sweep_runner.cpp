@@ -3,10 +3,10 @@
 #include <condition_variable>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include "cli/progress.h"
 #include "cli/run_climb.h"
+#include "common/thread_pool.h"
 
 namespace climb::cli {
 
@@ -22,42 +22,36 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, int jobs, ResultsFolder&
     const int n = static_cast<int>(todo.size());
     jobs = std::max(1, std::min(jobs, std::max(1, n)));
 
+    // The workers take runs in list order and stop taking them once `stop` is raised
+    // (Ctrl-C, or a write error below): the runs taken are a prefix of the list.
     std::mutex mu;
     std::condition_variable ready;
     std::vector<std::optional<RunRecord>> slots(n);
-    int next = 0;       // the next run a worker takes (under mu)
-    int started = 0;    // runs taken
-    int running = jobs;  // workers still going
-    auto worker = [&] {
-        for (;;) {
-            int i;
-            {
+    std::vector<char> dropped(n, 0);  // never started: interrupted
+    climb::common::ThreadPool pool(jobs, [&] { return !stop.load(); });
+    for (int i = 0; i < n; ++i)
+        pool.submit(
+            [&, i] {
+                RunRecord rec = run_climb(*todo[i]);
                 std::lock_guard<std::mutex> lock(mu);
-                if (next >= n || stop.load()) break;
-                i = next++;
-                ++started;
-            }
-            RunRecord rec = run_climb(*todo[i]);
-            std::lock_guard<std::mutex> lock(mu);
-            slots[i] = std::move(rec);
-            ready.notify_all();
-        }
-        std::lock_guard<std::mutex> lock(mu);
-        --running;
-        ready.notify_all();
-    };
-    std::vector<std::thread> threads;
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+                slots[i] = std::move(rec);
+                ready.notify_all();
+            },
+            [&, i] {
+                std::lock_guard<std::mutex> lock(mu);
+                dropped[i] = 1;
+                ready.notify_all();
+            });
 
-    // The main thread writes, in list order. Runs are taken in order, so when the
-    // workers stop early the runs taken form a prefix and every one of them is written.
+    // The main thread writes, in list order; when the workers stop early, every run
+    // they took is written.
     Progress progress(n, jobs);
     std::exception_ptr write_error;
     for (int i = 0; i < n; ++i) {
         std::optional<RunRecord> rec;
         {
             std::unique_lock<std::mutex> lock(mu);
-            ready.wait(lock, [&] { return slots[i].has_value() || (running == 0 && i >= started); });
+            ready.wait(lock, [&] { return slots[i].has_value() || dropped[i]; });
             if (!slots[i]) break;  // never started: interrupted
             rec = std::move(slots[i]);
             slots[i].reset();
@@ -77,7 +71,7 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, int jobs, ResultsFolder&
         progress.finished(*rec, sum.climbed, sum.errors);
         if (on_record) on_record(*rec);
     }
-    for (std::thread& t : threads) t.join();
+    pool.wait();
     progress.done();
     if (write_error) std::rethrow_exception(write_error);
     sum.interrupted = sum.finished + sum.skipped < sum.total;

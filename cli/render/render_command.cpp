@@ -3,7 +3,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -13,6 +12,7 @@
 
 #include "cli/render/render_run.h"
 #include "cli/render/scene.h"
+#include "common/thread_pool.h"
 
 namespace fs = std::filesystem;
 
@@ -77,32 +77,29 @@ int render_command(const Args& a) {
     }
 
     const int jobs = std::max(1, a.jobs > 0 ? a.jobs : static_cast<int>(std::thread::hardware_concurrency()));
-    std::atomic<std::size_t> next{0};
     std::mutex mu;
     std::vector<std::pair<std::string, std::string>> failures;
     RenderTimes sum;
-    auto worker = [&] {
-        for (std::size_t i; (i = next++) < ids.size();) {
-            std::string err;
-            RenderTimes t;
-            const bool ok = render_run(a.dir, ids[i], opt, &err, &t);
-            std::lock_guard<std::mutex> lock(mu);
-            if (!ok) failures.emplace_back(ids[i], err);
-            sum.load_s += t.load_s;
-            sum.overview_s += t.overview_s;
-            sum.frames_s += t.frames_s;
-            sum.gif_s += t.gif_s;
-            sum.total_s += t.total_s;
-            sum.frames += t.frames;
-            if (a.timing)
-                std::fprintf(stderr, "%s: load %.3f s, overview %.3f s, %d frames %.3f s, gif %.3f s, total %.3f s\n",
-                             ids[i].c_str(), t.load_s, t.overview_s, t.frames, t.frames_s, t.gif_s, t.total_s);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int i = 1; i < jobs && i < static_cast<int>(ids.size()); ++i) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
+    {
+        climb::common::ThreadPool pool(std::min(jobs, std::max(1, static_cast<int>(ids.size()))));
+        for (const std::string& id : ids)
+            pool.submit([&, id] {
+                std::string err;
+                RenderTimes t;
+                const bool ok = render_run(a.dir, id, opt, &err, &t);
+                std::lock_guard<std::mutex> lock(mu);
+                if (!ok) failures.emplace_back(id, err);
+                sum.load_s += t.load_s;
+                sum.overview_s += t.overview_s;
+                sum.frames_s += t.frames_s;
+                sum.gif_s += t.gif_s;
+                sum.total_s += t.total_s;
+                sum.frames += t.frames;
+                if (a.timing)
+                    std::fprintf(stderr, "%s: load %.3f s, overview %.3f s, %d frames %.3f s, gif %.3f s, total %.3f s\n",
+                                 id.c_str(), t.load_s, t.overview_s, t.frames, t.frames_s, t.gif_s, t.total_s);
+            });
+    }  // every render done
 
     std::sort(failures.begin(), failures.end());
     for (const auto& [id, err] : failures) std::fprintf(stderr, "climb render: %s: %s\n", id.c_str(), err.c_str());

@@ -122,47 +122,22 @@ bool render_run(const std::string& results_dir, const std::string& run_id, const
 }
 
 RenderQueue::RenderQueue(std::string results_dir, RenderOptions options, int threads)
-    : dir_(std::move(results_dir)), opt_(std::move(options)) {
-    for (int i = 0; i < std::max(1, threads); ++i) threads_.emplace_back([this] { work(); });
-}
+    : dir_(std::move(results_dir)), opt_(std::move(options)), pool_(threads) {}
 
 RenderQueue::~RenderQueue() { finish(); }
 
 void RenderQueue::submit(const std::string& run_id) {
-    {
-        std::lock_guard<std::mutex> lock(mu_);
-        todo_.push_back(run_id);
-    }
-    cv_.notify_one();
-}
-
-void RenderQueue::work() {
-    for (;;) {
-        std::string id;
-        {
-            std::unique_lock<std::mutex> lock(mu_);
-            cv_.wait(lock, [this] { return closing_ || !todo_.empty(); });
-            if (todo_.empty()) return;
-            id = todo_.front();
-            todo_.pop_front();
-        }
+    pool_.submit([this, run_id] {
         std::string err;
-        if (!render_run(dir_, id, opt_, &err)) {
+        if (!render_run(dir_, run_id, opt_, &err)) {
             std::lock_guard<std::mutex> lock(mu_);
-            failures_.push_back(id + ": " + err);
+            failures_.push_back(run_id + ": " + err);
         }
-    }
+    });
 }
 
 std::vector<std::string> RenderQueue::finish() {
-    {
-        std::lock_guard<std::mutex> lock(mu_);
-        closing_ = true;
-    }
-    cv_.notify_all();
-    for (std::thread& t : threads_)
-        if (t.joinable()) t.join();
-    threads_.clear();
+    pool_.wait();
     std::lock_guard<std::mutex> lock(mu_);
     std::sort(failures_.begin(), failures_.end());  // the same report whatever finished first
     return failures_;

@@ -3,14 +3,12 @@
 // its own OSMesa context and FreeType library, so sweep workers may call it at once.
 #pragma once
 
-#include <condition_variable>
-#include <deque>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "cli/render/render_options.h"
+#include "common/thread_pool.h"
 
 namespace climb::render {
 
@@ -42,15 +40,11 @@ public:
     std::vector<std::string> finish();
 
 private:
-    void work();
     std::string dir_;
     RenderOptions opt_;
     std::mutex mu_;
-    std::condition_variable cv_;
-    std::deque<std::string> todo_;
     std::vector<std::string> failures_;
-    bool closing_ = false;
-    std::vector<std::thread> threads_;
+    climb::common::ThreadPool pool_;  // last: its threads use the members above
 };
 
 }  // namespace climb::render
