@@ -240,9 +240,13 @@ int robots_command() {
 }
 
 std::string parameter_help() {
-    std::string s = "parameters (--set key=value; sweep files' parameters:):\n";
-    for (const ParameterInfo& p : parameters())
-        s += fmt::format("  {:<20} {:<10} {}\n", p.name, p.unit.empty() ? "" : "[" + p.unit + "]", p.help);
+    std::string s = "parameters (--set key=value; a sweep file's parameters:), with unit and default:\n";
+    s += fmt::format("  {:<20} {:<11} {:<16} {}\n", "name", "unit", "default", "what");
+    const std::vector<std::string> defaults = parameter_defaults();
+    for (std::size_t i = 0; i < parameters().size(); ++i) {
+        const ParameterInfo& p = parameters()[i];
+        s += fmt::format("  {:<20} {:<11} {:<16} {}\n", p.name, p.unit.empty() ? "-" : p.unit, defaults[i], p.help);
+    }
     return s;
 }
 
@@ -251,6 +255,7 @@ std::string parameter_help() {
 int main(int argc, char** argv) {
     CLI::App app{"climb: NMPC climbs of walls by multi-limbed robots (climbmpc " CLIMB_VERSION ")"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", version_text());
     int exit_code = kOk;
 
     auto* run = app.add_subcommand("run", "one climb: prints a summary and writes the results folder");

@@ -28,6 +28,11 @@ std::string cpu_model() {
     return "unknown";
 }
 
+std::string version_text() {
+    return fmt::format("climb (climbmpc) {}\ngit revision {}\nbuilt {} with {}, flags {}", CLIMB_VERSION,
+                       CLIMB_GIT_REVISION, CLIMB_BUILD_TYPE, CLIMB_COMPILER, CLIMB_CXX_FLAGS);
+}
+
 std::string meta_json(const MetaInfo& m) {
     nlohmann::ordered_json j;
     j["climbmpc_version"] = CLIMB_VERSION;

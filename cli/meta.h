@@ -21,4 +21,8 @@ std::string meta_json(const MetaInfo& info);
 std::string utc_now();  // ISO 8601, UTC, seconds
 std::string cpu_model();
 
+// `climb --version`: the version, the git revision, and how it was built (build
+// type, compiler, flags), the same facts as meta.json's.
+std::string version_text();
+
 }  // namespace climb::cli

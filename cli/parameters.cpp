@@ -76,17 +76,17 @@ const std::vector<Parameter>& table() {
     static const std::vector<Parameter> t = {
         real_param("dt_ctrl", "s", "control update period", F(o.climb.dt_ctrl), 0.0, true),
         real_param("time_limit", "s", "a run that has not reached the goal by then fails", F(o.climb.time_limit), 0.0, true),
-        real_param("goal_height", "m", "waist height that completes the climb (default: the wall's)", F(o.climb.goal_height), 0.0, true),
+        real_param("goal_height", "m", "waist height that completes the climb", F(o.climb.goal_height), 0.0, true),
         real_param("v_ref", "m/s", "reference climbing speed of the speed-lag weights", F(o.climb.v_ref), 0.0, false),
         int_param("stages", "", "shooting stages over the horizon", F(o.climb.stages), 1),
         real_param("horizon", "s", "prediction horizon T", F(o.climb.horizon), 0.0, true),
-        real_param("sigma", "1/m^2", "width of the holds' potential wells (default: the wall's, else 100)", F(o.climb.sigma), 0.0, true),
+        real_param("sigma", "1/m^2", "width of the holds' potential wells", F(o.climb.sigma), 0.0, true),
         real_param("u_bound", "rad/s, m/s", "input bound |u_i|", F(o.climb.u_bound), 0.0, true),
-        real_param("Sm", "", "weight of the hands' potential field", F(o.climb.Sm), 0.0, false),
-        real_param("Smf", "", "weight of the feet's potential field", F(o.climb.Smf), 0.0, false),
+        real_param("Sm", "", "weight of every tip's potential field over the horizon", F(o.climb.Sm), 0.0, false),
+        real_param("Smf", "", "weight of every tip's potential field at the horizon's end (terminal cost)", F(o.climb.Smf), 0.0, false),
         real_param("Sh", "", "weight of the speed-lag terms", F(o.climb.Sh), 0.0, false),
         real_param("Su", "", "weight of the inputs", F(o.climb.Su), 0.0, false),
-        {{"release", "", "release rule: arbitrated (spec section 8, default) or patent (the rule as written)"},
+        {{"release", "", "release rule: arbitrated (docs/method.md section 8, with README's changes) or patent (the rule as written)"},
          [](const RunOptions& o) { return std::string(release_name(o.climb.release)); },
          [](RunOptions& o, const std::string& n, const std::string& v) {
              if (v == "patent") o.climb.release = Release::Patent;
@@ -102,14 +102,14 @@ const std::vector<Parameter>& table() {
         real_param("t_grasp_min", "s", "shortest holding interval that counts as a grasp", F(o.climb.metrics.t_grasp_min), 0.0, false),
         real_param("plant_tau", "s", "actuator lag of the plant, unknown to the controller (0: none)", F(o.climb.plant_tau), 0.0, false),
         real_param("start_perturbation", "rad", "uniform noise on the start pose's joint angles, drawn from the seed", F(o.climb.start_perturbation), 0.0, false),
-        {{"hessian", "", "rti/sqp QP Hessian: tip_space (default) or exact"},
+        {{"hessian", "", "rti/sqp QP Hessian: tip_space or exact"},
          [](const RunOptions& o) { return std::string(hessian_name(o.climb.hessian)); },
          [](RunOptions& o, const std::string& n, const std::string& v) {
              if (v == "tip_space") o.climb.hessian = Hessian::TipSpace;
              else if (v == "exact") o.climb.hessian = Hessian::Exact;
              else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not tip_space or exact");
          }},
-        {{"warm_start", "", "keep, shift or fractional (default: the solver's)"},
+        {{"warm_start", "", "warm start: keep, shift or fractional"},
          [](const RunOptions& o) { return std::string(climb::solver::to_string(o.solver.warm_start)); },
          [](RunOptions& o, const std::string& n, const std::string& v) {
              if (v == "keep") o.solver.warm_start = WarmStart::Keep;
@@ -117,9 +117,9 @@ const std::vector<Parameter>& table() {
              else if (v == "fractional") o.solver.warm_start = WarmStart::Fractional;
              else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not keep, shift or fractional");
          }},
-        int_param("max_iterations", "", "iterations (nlopt: evaluations) per update, at most (default: the solver's)", F(o.solver.max_iterations), 1),
-        real_param("kkt_tolerance", "", "converged below this (default: the solver's)", F(o.solver.kkt_tolerance), 0.0, true),
-        {{"nlopt_algorithm", "", "nlopt: slsqp (default), lbfgs or mma"},
+        int_param("max_iterations", "", "iterations (nlopt: evaluations) per update, at most", F(o.solver.max_iterations), 1),
+        real_param("kkt_tolerance", "", "converged below this KKT residual", F(o.solver.kkt_tolerance), 0.0, true),
+        {{"nlopt_algorithm", "", "nlopt: slsqp, lbfgs or mma"},
          [](const RunOptions& o) { return o.solver.nlopt_algorithm; },
          [](RunOptions& o, const std::string& n, const std::string& v) {
              if (v != "slsqp" && v != "lbfgs" && v != "mma")
@@ -172,6 +172,27 @@ RunOptions make_run_options(const std::string& solver, double wall_goal_height, 
         throw std::invalid_argument("parameters 'horizon' / 'stages': stages shorter than 0.1 ms");
     o.climb.optimizer_options = o.solver;
     return o;
+}
+
+std::vector<std::string> parameter_defaults() {
+    const std::vector<std::string> solvers = climb::solver::optimizer_names();
+    std::vector<std::vector<std::string>> per_solver;
+    for (const std::string& solver : solvers) {
+        RunOptions o;
+        o.climb.optimizer = solver;
+        o.solver = climb::solver::default_options(solver);
+        per_solver.push_back(parameter_values(o));
+    }
+    std::vector<std::string> d = per_solver.front();
+    for (std::size_t i = 0; i < d.size(); ++i) {
+        const std::string& name = table()[i].info.name;
+        if (name == "goal_height") d[i] = "wall's";
+        else if (name == "sigma") d[i] = "wall's, else " + d[i];
+        else
+            for (const auto& v : per_solver)
+                if (v[i] != d[i]) d[i] = "solver's";
+    }
+    return d;
 }
 
 std::vector<std::string> parameter_values(const RunOptions& o) {

@@ -23,6 +23,12 @@ struct ParameterInfo {
 const std::vector<ParameterInfo>& parameters();
 bool is_parameter(const std::string& name);
 
+// The default of every parameter, in parameters() order, as `climb run --help` shows
+// it: the value ClimbOptions and default_options(solver) give (formatted as in
+// runs.csv), "solver's" where the solvers' defaults differ, "wall's" for what the wall
+// file sets (goal_height; sigma: "wall's, else 100").
+std::vector<std::string> parameter_defaults();
+
 // The options of one run. Throws std::invalid_argument naming the parameter and
 // the value when a value does not parse or is out of range, or a name is unknown.
 struct RunOptions {

@@ -60,9 +60,11 @@ add_dependencies(climb_cli_tests climb)
 gtest_discover_tests(climb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp:print_suppressions=0")
 
-# The progress bar's line.
-add_executable(climb_cli_help_tests test_progress.cpp)
+# What `climb` says about itself (--version, run --help) and the progress bar's line.
+add_executable(climb_cli_help_tests test_cli_help.cpp test_progress.cpp)
+target_compile_definitions(climb_cli_help_tests PRIVATE CLIMB_BINARY="$<TARGET_FILE:climb>")
 target_link_libraries(climb_cli_help_tests PRIVATE climb_cli GTest::gtest GTest::gtest_main)
+add_dependencies(climb_cli_help_tests climb)
 gtest_discover_tests(climb_cli_help_tests DISCOVERY_TIMEOUT 60)
 
 # Climb images: rendered off-screen by OSMesa (no X server), checked pixel by pixel.
