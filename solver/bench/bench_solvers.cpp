@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
         run(*m, {name, Integrator::Cvodes, default_options(name).warm_start, 20, 70,
                  quick ? 0.02 : (name == "rti" ? 0.3 : 0.1)});
 
-    std::printf("\nrti: warm starts (spec section 7), and Qh predicted as states (%s)\n",
+    std::printf("\nrti: warm starts (docs/method.md section 7), and Qh predicted as states (%s)\n",
                 predicted ? predicted->name : "no such robot");
     header();
     run(*m, {"rti", Integrator::Discrete, WarmStart::Shift, 20, 70, whole});
