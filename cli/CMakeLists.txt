@@ -9,7 +9,7 @@ target_compile_definitions(climb_walls PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURC
 # xxHash (Debian libxxhash-dev) ships a pkg-config file, no CMake package.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-target_link_libraries(climb_walls PUBLIC yaml-cpp CLI11::CLI11 PRIVATE PkgConfig::XXHASH)
+target_link_libraries(climb_walls PUBLIC yaml-cpp CLI11::CLI11 PRIVATE climb_yaml_entry PkgConfig::XXHASH)
 
 
 # The `climb` program: runs, sweeps and the results folder (README "The climb program").
@@ -49,7 +49,7 @@ add_library(climb_cli STATIC
 add_dependencies(climb_cli climb_git_revision)
 target_include_directories(climb_cli PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(climb_cli PUBLIC climb_walls climb_solver climb_csv fmt::fmt nlohmann_json::nlohmann_json
-                      PRIVATE PkgConfig::XXHASH Threads::Threads)
+                      PRIVATE climb_common PkgConfig::XXHASH)
 
 add_executable(climb main.cpp)
 target_include_directories(climb PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

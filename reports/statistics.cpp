@@ -3,17 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
+
+#include "common/edit_distance.h"
+#include "common/quantile.h"
 
 namespace climb::reports {
 
 double quantile(std::vector<double> s, double q) {
     if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
     std::sort(s.begin(), s.end());
-    const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(s.size() - 1);
-    const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-    const std::size_t hi = std::min(lo + 1, s.size() - 1);
-    return s[lo] + (pos - static_cast<double>(lo)) * (s[hi] - s[lo]);
+    return common::quantile_sorted(s, std::clamp(q, 0.0, 1.0));
 }
 
 MannWhitney mann_whitney_u(const std::vector<double>& x, const std::vector<double>& y) {
@@ -50,21 +49,7 @@ MannWhitney mann_whitney_u(const std::vector<double>& x, const std::vector<doubl
     return r;
 }
 
-std::size_t edit_distance(const std::vector<int>& a, const std::vector<int>& b) {
-    // One row of the Wagner-Fischer table.
-    std::vector<std::size_t> row(b.size() + 1);
-    std::iota(row.begin(), row.end(), std::size_t{0});
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
+std::size_t edit_distance(const std::vector<int>& a, const std::vector<int>& b) { return common::edit_distance(a, b); }
 
 long first_difference(const std::vector<int>& a, const std::vector<int>& b) {
     const std::size_t n = std::min(a.size(), b.size());
