@@ -120,15 +120,15 @@ const std::vector<Parameter>& table() {
         int_param("max_iterations", "", "iterations (nlopt: evaluations) per update, at most (default: the solver's)", F(o.solver.max_iterations), 1),
         real_param("kkt_tolerance", "", "converged below this (default: the solver's)", F(o.solver.kkt_tolerance), 0.0, true),
         {{"nlopt_algorithm", "", "nlopt: slsqp (default), lbfgs or mma"},
-         [](const RunOptions& o) { return o.solver.nlopt_algorithm; },
+         [](const RunOptions& o) { return o.solver.nlopt.algorithm; },
          [](RunOptions& o, const std::string& n, const std::string& v) {
              if (v != "slsqp" && v != "lbfgs" && v != "mma")
                  throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not slsqp, lbfgs or mma");
-             o.solver.nlopt_algorithm = v;
+             o.solver.nlopt.algorithm = v;
          }},
-        real_param("nlopt_max_seconds", "s", "nlopt: time budget per update (0: none; makes runs depend on the machine)", F(o.solver.nlopt_max_seconds), 0.0, false),
-        int_param("cgmres_kmax", "", "cgmres: GMRES iterations per update", F(o.solver.cgmres_kmax), 1),
-        real_param("cgmres_zeta", "1/s", "cgmres: continuation gain (0: 0.5 / dt_ctrl)", F(o.solver.cgmres_zeta), 0.0, false),
+        real_param("nlopt_max_seconds", "s", "nlopt: time budget per update (0: none; makes runs depend on the machine)", F(o.solver.nlopt.max_seconds), 0.0, false),
+        int_param("cgmres_kmax", "", "cgmres: GMRES iterations per update", F(o.solver.cgmres.kmax), 1),
+        real_param("cgmres_zeta", "1/s", "cgmres: continuation gain (0: 0.5 / dt_ctrl)", F(o.solver.cgmres.zeta), 0.0, false),
     };
 #undef F
     return t;

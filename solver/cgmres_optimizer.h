@@ -18,7 +18,7 @@
 //    A_k, B_k its sensitivities, lambda_N = Phi_x(x_N),
 //        lambda_k = dc_k/dx + A_k' lambda_{k+1},   Hbar_u(k) = (dc_k/du + B_k' lambda_{k+1}) / h,
 //    so F = 0 is the KKT system of the OCP `sqp` solves (xdot = u: A = I, B = h I);
-//  * cgmres_euler, Ohtsuka's Euler scheme with the generated Hamiltonian gradient:
+//  * cgmres.euler, Ohtsuka's Euler scheme with the generated Hamiltonian gradient:
 //        x_{k+1} = step(x_k, u_k, h),   lambda_k = lambda_{k+1} + h H_x(x_k, u_k, lambda_{k+1}),
 //        Hbar_u(k) = H_u(x_k, u_k, lambda_{k+1}),
 //    the KKT system of the rectangle rule J = h sum l(x_k, u_k) + Phi(x_N) (exact for
@@ -45,12 +45,12 @@
 // Joint limits (ocp.x_lower/upper): C/GMRES has no state constraints. They enter as an
 // exterior penalty rho/2 |violation|^2 per unit time at the nodes x_1..x_N (zero inside
 // the limits, so it changes nothing while they hold), added to the costate here since
-// the cost is generated code; cgmres_limit_weight = 0 ignores the limits.
+// the cost is generated code; cgmres.limit_weight = 0 ignores the limits.
 //
-// GMRES is right-preconditioned (cgmres_preconditioner, default): M is the OCP
+// GMRES is right-preconditioned (cgmres.preconditioner, default): M is the OCP
 // linearised at the iterate with the discrete integrator's tip-space Hessian (PSD),
 // the penalty's curvature and the polar map's, factorised by Riccati at every
-// cgmres_preconditioner_period-th update (and at every re-solve step; it is a model,
+// cgmres.preconditioner_period-th update (and at every re-solve step; it is a model,
 // and a few updates old it still is: 4 cut the median update from 0.30 to 0.20 ms,
 // with the same climbs); each M^{-1} v is one vector pass. Without it (Ohtsuka's plain
 // GMRES) 10 iterations reduced the residual only to 0.2-0.9 of its start on the
@@ -58,21 +58,21 @@
 // iterations reach 1e-3 to 1e-7.
 //
 // Horizon: T(t) = T (1 - exp(-alpha t)), t the time since the first update
-// (cgmres_horizon_growth = alpha), or T throughout (alpha = 0, the default: the
+// (cgmres.horizon_growth = alpha), or T throughout (alpha = 0, the default: the
 // closed loop hands over a converged `sqp` solution of the full-horizon OCP, so the
 // continuation can start at full length; growing from T = 0, where the solution is
 // trivial, is what one does without such a start).
 //
 // The initial solution (first solve, and after set_guess): the guess's inputs (or
 // zero) strictly inside their boxes, then Newton-GMRES to ||F||_inf below
-// cgmres_init_kkt: GMRES on F_U D = -F (preconditioned; D = -M^{-1} F if that is not a
+// cgmres.init_kkt: GMRES on F_U D = -F (preconditioned; D = -M^{-1} F if that is not a
 // descent direction of J_b) and Armijo backtracking on J_b.
-// Re-solves (cgmres_resolve_kkt > 0): an update that starts with ||F||_inf above the
-// threshold first takes up to cgmres_resolve_steps descent steps on J_b. F jumps when
+// Re-solves (cgmres.resolve_kkt > 0): an update that starts with ||F||_inf above the
+// threshold first takes up to cgmres.resolve_steps descent steps on J_b. F jumps when
 // the release arbitration edits weights and hold masks (a switch of the moving limb:
 // ||F|| 7-20, up to 400, from ~0.03), and the solution path C/GMRES follows ends where a limb
 // escapes a well (a fold: F_U singular, the continuation step blows up). Exact Newton
-// steps (cgmres_resolve_kmax > 0) head for the nearest root of F, saddles included, and
+// steps (cgmres.resolve_kmax > 0) head for the nearest root of F, saddles included, and
 // lost support on some climbs; the default steps along -M^{-1} F, the tip-space model's
 // (positive definite) Gauss-Newton step, as rti's, which descends towards a minimum.
 // Without re-solves the continuation diverged at the first switches (||F|| ~1e6).
@@ -89,6 +89,10 @@
 // state prediction xdot uses that input, estimated from the last rate U'.
 // Every buffer is allocated in the constructor (cvodes: its integrator on first use);
 // solve() does not allocate.
+//
+// Options: OptimizerOptions' kkt_tolerance, update_period (or shift_fraction) and
+// OptimizerOptions::cgmres (CgmresOptions, solver/cgmres_options.h); the names
+// cgmres.X above are its fields.
 #pragma once
 
 #include <Eigen/Core>
@@ -101,6 +105,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "solver/cgmres_options.h"
 #include "solver/integrator_cvodes.h"
 #include "solver/integrator_discrete.h"
 #include "solver/optimizer.h"
@@ -121,7 +126,7 @@ public:
 
     Cgmres(const climb_model& m, int stages, const OptimizerOptions& options)
         : m_(m), N_(stages), dim_(stages * NU), o_(options),
-          kmax_(std::max({1, options.cgmres_kmax, options.cgmres_init_kmax, options.cgmres_resolve_kmax})),
+          kmax_(std::max({1, options.cgmres.kmax, options.cgmres.init_kmax, options.cgmres.resolve_kmax})),
           Th_(dim_, 0.0), Thdot_(dim_, 0.0), Tt_(dim_), Tn_(dim_), D_(dim_), F0_(dim_), F1_(dim_), F2_(dim_),
           Hb_(dim_), Hb0_(dim_), Uin_(dim_), b_(dim_), V_((kmax_ + 1) * dim_), H_((kmax_ + 1) * kmax_), cs_(kmax_),
           sn_(kmax_), g_(kmax_ + 1), y_(kmax_), Y_(dim_), Pz_(dim_), X_((stages + 1) * NX),
@@ -130,7 +135,7 @@ public:
           Xpc_((stages + 1) * NX), cpc_(dim_) {
         if (m.nx != NX || m.nu != NU) throw std::invalid_argument("Cgmres: model sizes differ from the template's");
         if (stages < 1) throw std::invalid_argument("Cgmres: at least one stage");
-        if (options.cgmres_euler && !m.hamiltonian_grad)
+        if (options.cgmres.euler && !m.hamiltonian_grad)
             throw std::invalid_argument("Cgmres: the Euler scheme needs the model's hamiltonian_grad");
         stage_.resize(m);
         lin_.resize(m);
@@ -154,8 +159,8 @@ public:
         SolveStats st;
         prepare(ocp);
         const double dt = period(ocp);
-        const double zeta = o_.cgmres_zeta > 0 ? o_.cgmres_zeta : 0.5 / dt;
-        const double hd = o_.cgmres_fd_step;
+        const double zeta = o_.cgmres.zeta > 0 ? o_.cgmres.zeta : 0.5 / dt;
+        const double hd = o_.cgmres.fd_step;
         if (pending_ && initial_solution(ocp, x0, st) == SolveStatus::NonFinite) {
             st.status = SolveStatus::NonFinite;
             return finish(st, start);
@@ -163,8 +168,8 @@ public:
         const double T = horizon(ocp, t_);
         double J = residual_at(ocp, Th_.data(), x0, T, true);
         double kkt = norm_inf(F0_);
-        if (std::isfinite(kkt) && o_.cgmres_resolve_kkt > 0 && kkt > o_.cgmres_resolve_kkt) {
-            newton(ocp, x0, T, o_.cgmres_resolve_steps, o_.cgmres_resolve_kmax, o_.cgmres_resolve_kkt, J, st);
+        if (std::isfinite(kkt) && o_.cgmres.resolve_kkt > 0 && kkt > o_.cgmres.resolve_kkt) {
+            newton(ocp, x0, T, o_.cgmres.resolve_steps, o_.cgmres.resolve_kmax, o_.cgmres.resolve_kkt, J, st);
             kkt = norm_inf(F0_);
             std::fill(Thdot_.begin(), Thdot_.end(), 0.0);  // the last rate belongs to the old problem
         }
@@ -174,7 +179,7 @@ public:
             st.status = SolveStatus::NonFinite;
             return finish(st, start);
         }
-        if (++pc_age_ >= o_.cgmres_preconditioner_period || !pc_ok_) setup_preconditioner(ocp, x0, T);
+        if (++pc_age_ >= o_.cgmres.preconditioner_period || !pc_ok_) setup_preconditioner(ocp, x0, T);
 
         // The continuation: F_U U' = -zeta F - (F(U, x + hd xdot, t + hd) - F(U, x, t)) / hd,
         // every product at (x + hd xdot, t + hd), from the last U' (Ohtsuka's forward
@@ -198,7 +203,7 @@ public:
         evaluate(ocp, Th_.data(), xs.data(), Ts, F1_.data(), false);
         for (int i = 0; i < dim_; ++i) b_[i] = -zeta * F0_[i] - (F1_[i] - F0_[i]) / hd;
         D_ = Thdot_;
-        st.iterations += gmres(ocp, Th_.data(), xs.data(), Ts, F1_.data(), b_.data(), D_.data(), o_.cgmres_kmax, 1e-10);
+        st.iterations += gmres(ocp, Th_.data(), xs.data(), Ts, F1_.data(), b_.data(), D_.data(), o_.cgmres.kmax, 1e-10);
         bool finite = true;
         for (double v : D_) finite = finite && std::isfinite(v);
         if (!finite) {
@@ -215,7 +220,7 @@ public:
     }
 
     // Beyond the interface (tests, diagnostics).
-    // Newton-GMRES at x0 from the current iterate (or the guess) to cgmres_init_kkt at
+    // Newton-GMRES at x0 from the current iterate (or the guess) to cgmres.init_kkt at
     // the current time, without a continuation step; the plan is published.
     SolveStats initialise(const Ocp& ocp, const double* x0) {
         SolveStats st;
@@ -225,7 +230,7 @@ public:
         } else {
             const double T = horizon(ocp, t_);
             st.cost = residual_at(ocp, Th_.data(), x0, T, true);
-            st.status = newton(ocp, x0, T, o_.cgmres_init_iterations, o_.cgmres_init_kmax, o_.cgmres_init_kkt, st.cost, st);
+            st.status = newton(ocp, x0, T, o_.cgmres.init_iterations, o_.cgmres.init_kmax, o_.cgmres.init_kkt, st.cost, st);
         }
         st.kkt = norm_inf(F0_);
         publish(ocp, x0);
@@ -244,7 +249,7 @@ public:
     // Input i's dummy input v = r cos th and multiplier mu = r_v / (2 v) at stage k (0 if unbounded).
     double dummy(int k, int i) const { return bounded_[i] ? r_[i] * std::cos(Th_[k * NU + i]) : 0.0; }
     double multiplier(int k, int i) const {
-        return bounded_[i] ? o_.cgmres_dummy_weight / (2.0 * dummy(k, i)) : 0.0;
+        return bounded_[i] ? o_.cgmres.dummy_weight / (2.0 * dummy(k, i)) : 0.0;
     }
 
 private:
@@ -285,7 +290,7 @@ private:
         throw std::invalid_argument("cgmres: the update period is unknown (set update_period or shift_fraction)");
     }
     double horizon(const Ocp& ocp, double t) const {
-        if (o_.cgmres_horizon_growth > 0) return ocp.horizon * (1.0 - std::exp(-o_.cgmres_horizon_growth * t));
+        if (o_.cgmres.horizon_growth > 0) return ocp.horizon * (1.0 - std::exp(-o_.cgmres.horizon_growth * t));
         return ocp.horizon;
     }
 
@@ -326,7 +331,7 @@ private:
         for (int k = 0; k < N_; ++k)
             for (int i = 0; i < NU; ++i) Uin_[k * NU + i] = input(i, Th[k * NU + i]);
         const double J = evaluate_inputs(ocp, Uin_.data(), x0, T, Hb_.data(), cost);
-        const double rv = o_.cgmres_dummy_weight;
+        const double rv = o_.cgmres.dummy_weight;
         double dummies = 0.0;
         for (int k = 0; k < N_; ++k)
             for (int i = 0; i < NU; ++i) {
@@ -363,7 +368,7 @@ private:
         pending_ = false;
         const double T = horizon(ocp, t_);
         st.cost = residual_at(ocp, Th_.data(), x0, T, true);
-        return newton(ocp, x0, T, o_.cgmres_init_iterations, o_.cgmres_init_kmax, o_.cgmres_init_kkt, st.cost, st);
+        return newton(ocp, x0, T, o_.cgmres.init_iterations, o_.cgmres.init_kmax, o_.cgmres.init_kkt, st.cost, st);
     }
 
     // Descent on J_b towards F(., x0, T) = 0 from Th_ (F0_ holding F there), until
@@ -454,7 +459,7 @@ private:
     // difference (F(Th + hd d / |d|, x, T) - F_base) |d| / hd. Returns the iterations.
     int gmres(const Ocp& ocp, const double* Th, const double* x, double T, const double* F_base, const double* b,
               double* z, int kmax, double rel_tol) {
-        const double hd = o_.cgmres_fd_step;
+        const double hd = o_.cgmres.fd_step;
         const bool pc = pc_ok_;
         kmax = std::min(kmax, kmax_);
         auto product = [&](const double* d, double* out) {
@@ -542,7 +547,7 @@ private:
     void setup_preconditioner(const Ocp& ocp, const double* x0, double T) {
         pc_ok_ = false;
         pc_age_ = 0;
-        if (!o_.cgmres_preconditioner) return;
+        if (!o_.cgmres.preconditioner) return;
         const double h = std::max(T / N_, kMinStage);
         pc_h_ = h;
         for (int k = 0; k < N_; ++k)
@@ -550,7 +555,7 @@ private:
         std::copy(x0, x0 + NX, Xpc_.begin());
         const StageData data{&m_, ocp.p.data(), ocp.holds.data(), ocp.n_holds(), h};
         constexpr int NZ = NX + NU;
-        const double rho = o_.cgmres_limit_weight, rv = o_.cgmres_dummy_weight;
+        const double rho = o_.cgmres.limit_weight, rv = o_.cgmres.dummy_weight;
         auto penalty_curvature = [&](const double* x, MatX& Q) {
             if (rho <= 0) return;
             for (int i = 0; i < NX; ++i)
@@ -620,7 +625,7 @@ private:
         const double* p = ocp.p.data();
         const double* holds = ocp.holds.data();
         const int nh = ocp.n_holds();
-        const bool euler = o_.cgmres_euler;
+        const bool euler = o_.cgmres.euler;
         const bool cvodes = !euler && ocp.integrator == Integrator::Cvodes;
         const bool kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && NX == NU;
         std::copy(x0, x0 + NX, X_.begin());
@@ -720,7 +725,7 @@ private:
     // rho/2 |violation|^2 per unit time at node x: its value over a stage; its gradient
     // is added to lam.
     double limit_penalty(const Ocp& ocp, const double* x, double h, VecX& lam) const {
-        const double rho = o_.cgmres_limit_weight;
+        const double rho = o_.cgmres.limit_weight;
         if (rho <= 0) return 0.0;
         double pen = 0.0;
         for (int i = 0; i < NX; ++i) {

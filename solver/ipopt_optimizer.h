@@ -69,8 +69,9 @@
 // infeasibility, constraint violation) at the end, cost = J there.
 //
 // OptimizerOptions used: max_iterations (max_iter), kkt_tolerance (tol,
-// dual_inf_tol and constr_viol_tol), warm_start, shift_fraction. The rest are
-// the SQP's and are ignored.
+// dual_inf_tol and constr_viol_tol), warm_start, shift_fraction. Ipopt has no
+// options struct of its own (the Hessian choice is a constructor argument); the
+// sub-structs sqp, nlopt and cgmres are the other optimisers' and are ignored.
 #pragma once
 
 #include <memory>

@@ -131,7 +131,7 @@ class NloptOptimizer final : public Optimizer {
 public:
     NloptOptimizer(const climb_model& m, int stages, const OptimizerOptions& options)
         : m_(m), N_(stages), nx_(m.nx), nu_(m.nu), n_(stages * m.nu), options_(options),
-          algorithm_(algorithm_of(options.nlopt_algorithm, label_)), opt_(algorithm_, static_cast<unsigned>(n_)),
+          algorithm_(algorithm_of(options.nlopt.algorithm, label_)), opt_(algorithm_, static_cast<unsigned>(n_)),
           shooting_(m, stages), X_((stages + 1) * m.nx, 0.0), U_(n_, 0.0), w_(n_, 0.0), lb_(n_, 0.0),
           ub_(n_, 0.0), grad_(n_, 0.0), cache_w_(n_, 0.0), cache_grad_(n_, 0.0), row_(n_, 0.0) {
         int major = 0, minor = 0, bugfix = 0;
@@ -142,7 +142,7 @@ public:
         // Every limit a constraint could be: k >= 1, finite bounds (from the robot).
         limits_.reserve(2 * stages * m.nx);
         tol_.reserve(2 * stages * m.nx);
-        penalty_ = algorithm_ == nlopt::LD_LBFGS ? options.nlopt_penalty : 0.0;
+        penalty_ = algorithm_ == nlopt::LD_LBFGS ? options.nlopt.penalty : 0.0;
     }
 
     const char* name() const override { return "nlopt"; }
@@ -377,10 +377,10 @@ SolveStats NloptOptimizer::solve(const Ocp& ocp, const double* x0) {
         if (!std::isfinite(f)) return finish(SolveStatus::NonFinite);
         opt_.set_lower_bounds(lb_);
         opt_.set_upper_bounds(ub_);
-        opt_.set_ftol_rel(options_.nlopt_ftol_rel);
-        opt_.set_xtol_rel(options_.nlopt_xtol_rel);
+        opt_.set_ftol_rel(options_.nlopt.ftol_rel);
+        opt_.set_xtol_rel(options_.nlopt.xtol_rel);
         limits_.clear();
-        if (penalty_ == 0.0) select_limits(ocp, X_, options_.nlopt_limit_margin);
+        if (penalty_ == 0.0) select_limits(ocp, X_, options_.nlopt.limit_margin);
 
         nlopt::result result = nlopt::FAILURE;
         for (int round = 0;; ++round) {
@@ -390,9 +390,9 @@ SolveStats NloptOptimizer::solve(const Ocp& ocp, const double* x0) {
                 opt_.add_inequality_mconstraint(&NloptOptimizer::constraints_cb, this, tol_);
             }
             opt_.set_maxeval(std::max(1, options_.max_iterations - calls_));
-            if (options_.nlopt_max_seconds > 0) {  // what is left of the update's budget
+            if (options_.nlopt.max_seconds > 0) {  // what is left of the update's budget
                 const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                opt_.set_maxtime(std::max(options_.nlopt_max_seconds - used, 1e-6));
+                opt_.set_maxtime(std::max(options_.nlopt.max_seconds - used, 1e-6));
             }
             try {
                 result = opt_.optimize(w_, f);

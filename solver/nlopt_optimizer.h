@@ -1,6 +1,6 @@
 // `nlopt`: single shooting over the input sequence U = [u_0 .. u_{N-1}], through
-// NLopt (SLSQP by default; L-BFGS and MMA selectable by OptimizerOptions::
-// nlopt_algorithm).
+// NLopt (SLSQP by default; L-BFGS and MMA selectable by NloptOptions::algorithm,
+// solver/nlopt_options.h).
 //
 //   J(U) = sum_k stage cost(x_k, u_k) + Phi(x_N),   x_0 = measured, x_{k+1} = F(x_k, u_k),
 //
@@ -14,11 +14,11 @@
 // Joint limits (x_lower, x_upper, k >= 1): SLSQP and MMA take them as a
 // vector-valued inequality constraint; each row d x_{k,i} / dU is one more backward
 // sweep (x_{k,i} through the same A_k, B_k). Only the limits that the warm start's
-// rollout comes within nlopt_limit_margin of are passed (SLSQP's subproblem is dense
+// rollout comes within nlopt.limit_margin of are passed (SLSQP's subproblem is dense
 // in every constraint row); a limit outside that set that the result violates joins
 // it and the solve is repeated from the result (at most twice per update). L-BFGS
-// takes bounds only: for it the limits are a quadratic penalty nlopt_penalty / 2 *
-// violation^2, which lets a limit be overshot by about |dJ/dx| / nlopt_penalty.
+// takes bounds only: for it the limits are a quadratic penalty nlopt.penalty / 2 *
+// violation^2, which lets a limit be overshot by about |dJ/dx| / nlopt.penalty.
 //
 // SolveStats: iterations = objective evaluations (rollouts, with or without the
 // adjoint sweep, each one real; NLopt's repeated requests at a point just evaluated
@@ -33,6 +33,7 @@
 
 #include "solver/integrator_cvodes.h"
 #include "solver/integrator_discrete.h"
+#include "solver/nlopt_options.h"
 #include "solver/optimizer.h"
 
 namespace climb::solver {
@@ -68,7 +69,8 @@ private:
 };
 
 // The `nlopt` optimiser (OptimizerOptions: max_iterations caps objective
-// evaluations per update; the nlopt_* fields choose the rest).
+// evaluations per update, kkt_tolerance, warm_start, shift_fraction; OptimizerOptions::nlopt,
+// NloptOptions, chooses the rest).
 std::unique_ptr<Optimizer> make_nlopt_optimizer(const climb_model& m, int stages, const OptimizerOptions& options);
 
 }  // namespace climb::solver

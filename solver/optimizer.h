@@ -10,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "solver/cgmres_options.h"
+#include "solver/nlopt_options.h"
 #include "solver/ocp.h"
+#include "solver/sqp_options.h"
 
 namespace climb::solver {
 
@@ -21,42 +24,18 @@ enum class WarmStart {
 };
 const char* to_string(WarmStart w);
 
+// What the closed loop and every optimiser share; each optimiser's own options are
+// its sub-struct, declared beside it (solver/sqp_options.h, nlopt_options.h,
+// cgmres_options.h; `ipopt` has none of its own). default_options(name) fills them.
 struct OptimizerOptions {
-    int max_iterations = 50;         // SQP iterations per update, at most
-    int min_iterations = 1;          // always taken (RTI: 1)
-    double kkt_tolerance = 1e-8;     // converged below this
-    double on_demand_kkt = 0.0;      // > 0: past min_iterations, stop once the KKT residual is below it
-    WarmStart warm_start = WarmStart::Keep;
-    double shift_fraction = 0.0;     // Fractional: dt_ctrl / stage length (the closed loop sets it when 0)
-    double regularisation = 0.0;     // added to every input-block diagonal of the QP
-    int max_line_search_cuts = 12;   // halvings of the step before giving up
-    double qp_tolerance = 1e-9;      // interior point: complementarity and step (inf-norm)
-    int qp_active_set_passes = 10;   // warm-started active-set passes before the interior point
-    double exact_hessian_kkt = 0.0;  // > 0: below this KKT residual, iterate with the exact Hessian
-    // nlopt (solver/nlopt_optimizer.h; max_iterations caps its objective evaluations):
-    std::string nlopt_algorithm = "slsqp";  // "slsqp", "lbfgs" or "mma"
-    double nlopt_max_seconds = 0.0;         // > 0: time budget per update (NLopt's maxtime)
-    double nlopt_ftol_rel = 1e-10;          // NLopt's relative tolerance on J between iterations
-    double nlopt_xtol_rel = 0.0;            // NLopt's relative tolerance on the inputs
-    double nlopt_limit_margin = 0.3;        // joint limits this close to the warm start are constraints
-    double nlopt_penalty = 1e4;             // lbfgs: weight of the quadratic joint-limit penalty
-    // cgmres (solver/cgmres_optimizer.h, Ohtsuka's continuation/GMRES; kkt_tolerance: Converged below it):
-    double update_period = 0.0;          // s between updates (dt_ctrl); 0: shift_fraction x stage length
-    double cgmres_zeta = 0.0;            // 1/s, the continuation dF/dt = -zeta F; 0: 0.5 / update_period
-    int cgmres_kmax = 5;                 // GMRES iterations per update
-    double cgmres_fd_step = 1e-6;        // h of the forward-difference products F_U v, F_x xdot, F_t
-    double cgmres_dummy_weight = 0.01;   // r_v: the dummy inputs' linear cost -r_v v per unit time (input bounds)
-    double cgmres_horizon_growth = 0.0;  // 1/s: T(t) = T (1 - exp(-alpha t)) from the first update; 0: T throughout
-    bool cgmres_euler = false;           // Ohtsuka's Euler scheme (H_x, H_u) instead of the OCP integrator's adjoint
-    double cgmres_limit_weight = 1e5;    // rho of the joint-limit penalty rho/2 |violation|^2 per unit time; 0: ignored
-    bool cgmres_preconditioner = true;   // GMRES right-preconditioned by the tip-space Riccati; false: plain GMRES
-    int cgmres_preconditioner_period = 4;  // updates between its refreshes (each re-solve step refreshes it)
-    double cgmres_init_kkt = 1e-6;       // initial solution: Newton-GMRES to ||F||_inf below this
-    int cgmres_init_iterations = 100;    // ... at most this many Newton steps
-    int cgmres_init_kmax = 30;           // ... of at most this many GMRES iterations each
-    double cgmres_resolve_kkt = 1.0;     // > 0: an update that starts with ||F||_inf above this re-solves first
-    int cgmres_resolve_steps = 3;        // ... with at most this many descent steps on J_b
-    int cgmres_resolve_kmax = 0;         // ... of this many GMRES iterations (Newton); 0: the preconditioner's step
+    int max_iterations = 50;         // per update, at most: SQP (rti/sqp) or Ipopt iterations, nlopt's evaluations (cgmres: unused); default 50
+    double kkt_tolerance = 1e-8;     // converged below this KKT residual (cgmres: ||F||_inf); default 1e-8
+    WarmStart warm_start = WarmStart::Keep;  // how the last plan starts the next update (cgmres: unused); default Keep
+    double shift_fraction = 0.0;     // Fractional: dt_ctrl / stage length (the closed loop sets it when 0); default 0
+    double update_period = 0.0;      // s between updates (dt_ctrl; cgmres' time step); 0: shift_fraction x stage length; default 0
+    SqpOptions sqp;                  // rti and sqp (solver/sqp.h)
+    NloptOptions nlopt;              // nlopt (solver/nlopt_optimizer.h)
+    CgmresOptions cgmres;            // cgmres (solver/cgmres_optimizer.h)
 };
 
 class Optimizer {

@@ -39,9 +39,9 @@ OptimizerOptions default_options(const std::string& name) {
     OptimizerOptions o;
     if (name == "rti") {
         // One iteration per update, up to 4 where the KKT residual stays high (escapes).
-        o.min_iterations = 1;
+        o.sqp.min_iterations = 1;
         o.max_iterations = 4;
-        o.on_demand_kkt = 1e-1;
+        o.sqp.on_demand_kkt = 1e-1;
         o.kkt_tolerance = 1e-8;
     } else if (name == "sqp") {
         // The tip-space Hessian omits the speed term's curvature, so on its own SQP
@@ -50,7 +50,7 @@ OptimizerOptions default_options(const std::string& name) {
         // quadratic convergence finishes in a few iterations.
         o.max_iterations = 300;
         o.kkt_tolerance = 1e-6;
-        o.exact_hessian_kkt = 1e-1;
+        o.sqp.exact_hessian_kkt = 1e-1;
     } else if (name == "nlopt") {
         // Single shooting through NLopt's SLSQP (solver/nlopt_optimizer.h), to NLopt's
         // relative tolerance on J; max_iterations caps NLopt's evaluations per update.
@@ -58,8 +58,8 @@ OptimizerOptions default_options(const std::string& name) {
         // iterations each time: capped at 10 it falls off the grid wall.
         o.max_iterations = 200;
         o.kkt_tolerance = 1e-6;  // a roundoff-limited stop below it counts as converged
-        o.nlopt_algorithm = "slsqp";
-        o.nlopt_ftol_rel = 1e-10;
+        o.nlopt.algorithm = "slsqp";
+        o.nlopt.ftol_rel = 1e-10;
     } else if (name == "ipopt") {
         // Converged every update (solver/ipopt_optimizer.h), warm-started from the plan moved
         // by the update period (Shift at dt_ctrl = h; a whole stage at 0.01 costs 1.5x the iterations).
@@ -67,7 +67,7 @@ OptimizerOptions default_options(const std::string& name) {
         o.kkt_tolerance = 1e-6;   // tol, dual_inf_tol, constr_viol_tol (sqp's)
         o.warm_start = WarmStart::Fractional;
     } else if (name == "cgmres") {
-        // Continuation/GMRES (solver/cgmres_optimizer.h); its own defaults are the cgmres_ fields.
+        // Continuation/GMRES (solver/cgmres_optimizer.h); its own defaults are CgmresOptions' (solver/cgmres_options.h).
         o.kkt_tolerance = 1e-3;  // ||F||_inf, per unit time
     } else {
         throw std::invalid_argument("unknown optimiser '" + name + "'");

@@ -7,6 +7,8 @@
 //
 // `rti` is this with one iteration per update (more on demand when the KKT
 // residual stays above a threshold); `sqp` iterates to convergence.
+// Options: OptimizerOptions' max_iterations, kkt_tolerance, warm_start,
+// shift_fraction, and OptimizerOptions::sqp (SqpOptions, solver/sqp_options.h).
 #pragma once
 
 #include <chrono>
@@ -17,6 +19,7 @@
 #include "solver/integrator_cvodes.h"
 #include "solver/integrator_discrete.h"
 #include "solver/optimizer.h"
+#include "solver/sqp_options.h"
 
 namespace climb::solver {
 
@@ -33,8 +36,8 @@ public:
           Xt_(X_.size()), Ut_(U_.size()), lambda_(stages + 1, VecX::Zero()),
           gN_(NX), HN_(NX * NX) {
         if (m.nx != NX || m.nu != NU) throw std::invalid_argument("Sqp: model sizes differ from the template's");
-        qp_.options.tolerance = options.qp_tolerance;
-        qp_.options.active_set_passes = options.qp_active_set_passes;
+        qp_.options.tolerance = options.sqp.qp_tolerance;
+        qp_.options.active_set_passes = options.sqp.qp_active_set_passes;
         for (auto& s : stage_) s.resize(m);
         for (auto& s : trial_) s.resize(m);
     }
@@ -66,7 +69,7 @@ public:
         for (int it = 0;; ++it) {
             // Near the optimum the exact Hessian gives Newton's quadratic convergence,
             // where the tip-space one (no speed-term curvature) is only linear.
-            if (options_.exact_hessian_kkt > 0 && it > 0 && st.kkt < options_.exact_hessian_kkt)
+            if (options_.sqp.exact_hessian_kkt > 0 && it > 0 && st.kkt < options_.sqp.exact_hessian_kkt)
                 hessian_ = Hessian::Exact;
             const double cost = linearise(ocp);
             st.cost = cost;
@@ -83,7 +86,7 @@ public:
                 st.status = SolveStatus::IterationLimit;
                 break;
             }
-            if (it >= options_.min_iterations && options_.on_demand_kkt > 0 && st.kkt <= options_.on_demand_kkt) {
+            if (it >= options_.sqp.min_iterations && options_.sqp.on_demand_kkt > 0 && st.kkt <= options_.sqp.on_demand_kkt) {
                 st.status = SolveStatus::IterationLimit;
                 break;
             }
@@ -230,7 +233,7 @@ private:
         P.h = ocp.stage_length();
         const VecX dx0 = x0_ - Eigen::Map<const VecX>(X_.data());
         // Regularise only as far as needed (an exact Hessian can be indefinite).
-        double reg = options_.regularisation;
+        double reg = options_.sqp.regularisation;
         for (int attempt = 0; attempt < 6; ++attempt) {
             P.regularisation = reg;
             if (qp_.solve(dx0)) {
@@ -261,7 +264,7 @@ private:
         const double merit0 = cost + mu_ * c0;
         const double dmerit = slope - mu_ * c0;
         double alpha = 1.0;
-        for (int cut = 0; cut <= options_.max_line_search_cuts; ++cut, alpha *= 0.5) {
+        for (int cut = 0; cut <= options_.sqp.max_line_search_cuts; ++cut, alpha *= 0.5) {
             for (int k = 0; k <= N_; ++k)
                 for (int i = 0; i < NX; ++i) Xt_[k * NX + i] = X_[k * NX + i] + alpha * P.dx[k][i];
             for (int k = 0; k < N_; ++k)

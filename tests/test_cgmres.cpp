@@ -49,12 +49,12 @@ TEST_P(CgmresLinearQuadratic, InitialSolutionIsTheKnownOptimum) {
     const Ocp ocp = lq_ocp(m, N, kInf);
     OptimizerOptions o = default_options("cgmres");
     o.update_period = 0.01;
-    o.cgmres_euler = euler;
+    o.cgmres.euler = euler;
     Cgmres<2, 2> solver(m, N, o);
     const Eigen::Vector2d x0(0.2, 0.3);
     const SolveStats st = solver.initialise(ocp, x0.data());
     EXPECT_EQ(st.status, SolveStatus::Converged) << to_string(st.status);
-    EXPECT_LE(st.kkt, o.cgmres_init_kkt);
+    EXPECT_LE(st.kkt, o.cgmres.init_kkt);
     const Eigen::VectorXd U_opt = lq_optimum(ocp.p, x0, N, ocp.stage_length(), euler);
     EXPECT_LE(max_abs_diff(solver.inputs(), U_opt), 1e-6);
     EXPECT_NEAR(st.cost, lq_objective(ocp.p, x0, U_opt, N, ocp.stage_length(), euler), 1e-9);
@@ -70,7 +70,7 @@ TEST_P(CgmresLinearQuadratic, TracksTheKnownOptimumInClosedLoop) {
     OptimizerOptions o = default_options("cgmres");
     const double dt = 0.01;
     o.update_period = dt;
-    o.cgmres_euler = euler;
+    o.cgmres.euler = euler;
     Cgmres<2, 2> solver(m, N, o);
     Eigen::Vector2d x(0.2, 0.3);
     SolveStats st;
@@ -102,8 +102,8 @@ TEST_P(CgmresLinearQuadratic, GrowingHorizonFollowsTheOptimumOfTheCurrentHorizon
     OptimizerOptions o = default_options("cgmres");
     const double dt = 0.01, alpha = 2.0;
     o.update_period = dt;
-    o.cgmres_euler = euler;
-    o.cgmres_horizon_growth = alpha;
+    o.cgmres.euler = euler;
+    o.cgmres.horizon_growth = alpha;
     Cgmres<2, 2> solver(m, N, o);
     Eigen::Vector2d x(0.2, 0.3);
     double worst = 0.0;
@@ -139,7 +139,7 @@ TEST(CgmresBounds, ActiveInputBoundsSatisfyKkt) {
     const SolveStats st = solver.initialise(ocp, x0.data());
     ASSERT_EQ(st.status, SolveStatus::Converged) << to_string(st.status) << " kkt " << st.kkt;
 
-    const double h = ocp.stage_length(), rv = o.cgmres_dummy_weight;
+    const double h = ocp.stage_length(), rv = o.cgmres.dummy_weight;
     Eigen::VectorXd g;
     Eigen::MatrixXd H;
     quadratic_model([&](const Eigen::VectorXd& V) { return lq_objective(ocp.p, x0, V, N, h, false); }, 2 * N, g, H);
@@ -175,7 +175,7 @@ TEST(CgmresBounds, ActiveInputBoundsSatisfyKkt) {
     // (Measured 2.7e-6 and, with r_v / 100, 2.7e-10: here the bias falls as r_v^2.)
     EXPECT_LE((U - B).lpNorm<Eigen::Infinity>(), 1e-3 * rv) << "within O(r_v) of the box-constrained optimum";
     // A smaller dummy weight gets closer.
-    o.cgmres_dummy_weight = rv / 100;
+    o.cgmres.dummy_weight = rv / 100;
     Cgmres<2, 2> tight(m, N, o);
     ASSERT_EQ(tight.initialise(ocp, x0.data()).status, SolveStatus::Converged);
     const Eigen::VectorXd Ut = Eigen::Map<const Eigen::VectorXd>(tight.inputs().data(), 2 * N);
@@ -246,8 +246,8 @@ TEST(CgmresClimbing, AgreesWithSqpOnTheReferenceOcp) {
     for (const Case c : {Case{0.01, 1e5, 3e-3, 1e-5}, Case{1e-4, 1e7, 5e-5, 1e-7}}) {
         OptimizerOptions o = default_options("cgmres");
         o.update_period = 0.01;
-        o.cgmres_dummy_weight = c.rv;
-        o.cgmres_limit_weight = c.rho;
+        o.cgmres.dummy_weight = c.rv;
+        o.cgmres.limit_weight = c.rho;
         Cgmres<12, 12> cg(*m, ocp.stages, o);
         cg.set_guess(sqp->states(), sqp->inputs());
         const SolveStats st = cg.initialise(ocp, x0.data());
@@ -272,7 +272,7 @@ TEST(CgmresClimbing, EulerSchemeConvergesOnTheReferenceOcp) {
     ASSERT_EQ(sqp->solve(ocp, x0.data()).status, SolveStatus::Converged);
     OptimizerOptions o = default_options("cgmres");
     o.update_period = 0.01;
-    o.cgmres_euler = true;
+    o.cgmres.euler = true;
     Cgmres<12, 12> cg(*m, ocp.stages, o);
     cg.set_guess(sqp->states(), sqp->inputs());
     const SolveStats st = cg.initialise(ocp, x0.data());

@@ -28,10 +28,10 @@ namespace {
 // Tight tolerances for the known optima.
 OptimizerOptions tight(const char* algorithm) {
     OptimizerOptions o = default_options("nlopt");
-    o.nlopt_algorithm = algorithm;
+    o.nlopt.algorithm = algorithm;
     o.max_iterations = 5000;
-    o.nlopt_ftol_rel = 1e-15;
-    o.nlopt_xtol_rel = 1e-12;
+    o.nlopt.ftol_rel = 1e-15;
+    o.nlopt.xtol_rel = 1e-12;
     o.kkt_tolerance = 1e-9;
     return o;
 }
@@ -102,14 +102,14 @@ TEST(Nlopt, NamesAndVersion) {
     const climb_model m = lq_model();
     for (const char* a : {"slsqp", "lbfgs", "mma"}) {
         OptimizerOptions o = default_options("nlopt");
-        o.nlopt_algorithm = a;
+        o.nlopt.algorithm = a;
         auto s = make_optimizer("nlopt", m, 5, &o);
         EXPECT_STREQ(s->name(), "nlopt");
         EXPECT_NE(std::string(s->version()).find("NLopt 2."), std::string::npos) << s->version();
     }
     OptimizerOptions o = default_options("nlopt");
-    EXPECT_EQ(o.nlopt_algorithm, "slsqp");
-    o.nlopt_algorithm = "newton";
+    EXPECT_EQ(o.nlopt.algorithm, "slsqp");
+    o.nlopt.algorithm = "newton";
     EXPECT_THROW(make_optimizer("nlopt", m, 5, &o), std::invalid_argument);
     const auto names = optimizer_names();
     EXPECT_NE(std::find(names.begin(), names.end(), "nlopt"), names.end());
@@ -200,7 +200,7 @@ TEST(NloptClimbing, TimeBudgetIsAnIterationLimit) {
     const double J0 = ss.evaluate(ocp, x0.data(), zero.data(), false);
     OptimizerOptions o = default_options("nlopt");
     o.max_iterations = 100000;
-    o.nlopt_max_seconds = 0.02;
+    o.nlopt.max_seconds = 0.02;
     auto nl = make_optimizer("nlopt", *m, ocp.stages, &o);
     SolveStats st;
     ASSERT_NO_THROW(st = nl->solve(ocp, x0.data()));
@@ -257,7 +257,7 @@ TEST(NloptClimbing, AgreesWithSqpOnTheReferenceOcp) {
 
     OptimizerOptions o = default_options("nlopt");
     o.max_iterations = 1000;
-    o.nlopt_ftol_rel = 1e-15;
+    o.nlopt.ftol_rel = 1e-15;
     o.kkt_tolerance = 1e-6;
     auto nl = make_optimizer("nlopt", *m, ocp.stages, &o);
     std::vector<double> U = sqp->inputs();
@@ -285,7 +285,7 @@ TEST(NloptClosedLoop, LbfgsClimbsTheGridWallHoldByHold) {
     ClimbOptions o;
     o.optimizer = "nlopt";
     OptimizerOptions oo = default_options("nlopt");
-    oo.nlopt_algorithm = "lbfgs";
+    oo.nlopt.algorithm = "lbfgs";
     o.optimizer_options = oo;
     o.dt_ctrl = 0.05;
     const ClimbResult r = climb::solver::climb(*m, grid_wall(), o);

@@ -49,7 +49,7 @@ void expect_active_bounds_satisfy_kkt(const char* name, int active_set_passes) {
     const double bound = 0.4;  // the unconstrained optimum wants |u| > 1 at first
     const Ocp ocp = lq_ocp(m, N, bound);
     OptimizerOptions options = default_options(name);
-    options.qp_active_set_passes = active_set_passes;
+    options.sqp.qp_active_set_passes = active_set_passes;
     Sqp<2, 2> solver(m, N, options, name);
     const double x0[2] = {-0.5, 0.8};
     SolveStats st;

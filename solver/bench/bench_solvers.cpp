@@ -60,7 +60,7 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
     o.optimizer = s.solver;
     OptimizerOptions oo = default_options(s.solver);
     oo.warm_start = s.warm_start;
-    if (!s.algorithm.empty()) oo.nlopt_algorithm = s.algorithm;
+    if (!s.algorithm.empty()) oo.nlopt.algorithm = s.algorithm;
     o.optimizer_options = oo;
     o.integrator = s.integrator;
     o.stages = s.stages;
@@ -79,7 +79,7 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
             r.solve_seconds[i] = std::min(r.solve_seconds[i], again.solve_seconds[i]);
     }
     r.solve_time = solve_time_stats(r.solve_seconds, dt);
-    const std::string label = s.solver == "nlopt" ? "nlopt/" + (s.algorithm.empty() ? oo.nlopt_algorithm : s.algorithm)
+    const std::string label = s.solver == "nlopt" ? "nlopt/" + (s.algorithm.empty() ? oo.nlopt.algorithm : s.algorithm)
                                                   : s.solver;
     return {label, s.integrator == Integrator::Discrete ? "discrete" : "cvodes", to_string(s.warm_start), m.name,
             s.stages, s.holds, r.solve_time.median, r.solve_time.p95, r.solve_time.max, r.mean_iterations, r.updates,
