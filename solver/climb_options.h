@@ -1,4 +1,4 @@
-// The options of one closed-loop climb (spec section 4): the OCP's settings,
+// The options of one closed-loop climb (docs/method.md §4): the OCP's settings,
 // the weights, the release rule and its knobs, the plant and the start.
 #pragma once
 
@@ -35,14 +35,14 @@ struct ClimbOptions {
     double u_bound = 2.0;
     Hessian hessian = Hessian::TipSpace;
     Integrator integrator = Integrator::Discrete;
-    // Weights: spec section 7's tuned values for the random wall (Sm = Smf = 3),
+    // Weights: docs/method.md §7's tuned values for the random wall (Sm = Smf = 3),
     // which under this arbitration climb both reference walls (the grid's Sm = 1
     // loses support on random60 in some seeds). Sm and Smf weigh every limb's
     // field in the running and the terminal cost, Sh every limb's and the waist's
     // speed lag; the per-limb weights below override them for some limbs.
     double Sm = 3.0, Smf = 3.0, Sh = 10.0, Su = 1.0;
     LimbWeights Sm_limbs, Smf_limbs, Sh_limbs;
-    // Sm_k, Smf_k, Sh_k of tip k (spec section 3's per-limb weights): the most
+    // Sm_k, Smf_k, Sh_k of tip k (docs/method.md §3's per-limb weights): the most
     // specific value given.
     double sm(const climb_model& m, int k) const { return Sm_limbs.of(m, k, Sm); }
     double smf(const climb_model& m, int k) const { return Smf_limbs.of(m, k, Smf); }
@@ -50,7 +50,7 @@ struct ClimbOptions {
     // Arbitration (section 8).
     double holding_weight = 5.0;  // Sm and Smf factor for limbs that hold
     double qh_max = 1.0;          // clamp of every Qh to [0, qh_max]; <= 0: no clamp
-    double qh_leak = 0.0;         // 1/s: Qh' = v_ref - v_y - qh_leak Qh (spec section 8 measured it to stall); 0: none
+    double qh_leak = 0.0;         // 1/s: Qh' = v_ref - v_y - qh_leak Qh (docs/method.md §8 measured it to stall); 0: none
     double regrasp_timeout = 2.0; // s in flight before the limb settles for a near hold
     double reach_fraction = 0.9;  // a moving limb is offered only holds this close to its root (x its length)
     // r_grasp, r_release, t_grasp_min (goal_height is set from above): a tip that

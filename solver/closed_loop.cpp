@@ -63,7 +63,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     };
     seed_qh(x);
 
-    // A converged solve before the first update (spec section 7: without it RTI
+    // A converged solve before the first update (docs/method.md §7: without it RTI
     // leaves the reference at once), handed to the closed-loop optimiser.
     OptimizerOptions solver_options = o.optimizer_options ? *o.optimizer_options : default_options(o.optimizer);
     if (solver_options.shift_fraction <= 0) solver_options.shift_fraction = o.dt_ctrl / ocp.stage_length();

@@ -1,4 +1,4 @@
-// The closed loop of spec section 4: at every update solve the OCP from the
+// The closed loop of docs/method.md §4: at every update solve the OCP from the
 // measured state, apply the first input, advance the plant by dt_ctrl, update
 // the speed-lag weights Qh from the plant's motion, and stop when the waist
 // reaches the goal or the time runs out.

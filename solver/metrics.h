@@ -1,4 +1,4 @@
-// Metrics of a closed-loop climb (shared/spec/climbing-nmpc.md §5), computed from its
+// Metrics of a closed-loop climb (docs/method.md §5), computed from its
 // sampled history. Pure, deterministic functions on plain data: no solver, robot or file
 // knowledge. Times in seconds, lengths in metres, except SolveTimeStats (milliseconds).
 //
@@ -32,7 +32,7 @@
 //   strictly lower (y) than the first, with a release in between: at least one sample
 //   between the two at which the tip holds nothing. A tip that slides from one hold to a
 //   lower one a few centimetres away without ever leaving r_grasp of some hold has not
-//   let go (spec section 8: "count a regrasp only after a real grasp"). Touches in
+//   let go (docs/method.md §8: "count a regrasp only after a real grasp"). Touches in
 //   between are ignored.
 // * Climb time: the time of the first sample with waist_y >= goal_height (a sample time,
 //   not interpolated). goal_height NaN (the default) means the goal is never reached.

@@ -1,4 +1,4 @@
-// The optimal control problem one NMPC update solves (spec section 3-4), in
+// The optimal control problem one NMPC update solves (docs/method.md §3-4), in
 // multiple-shooting form over N stages of length h = T / N:
 //
 //   min  sum_k  integral_stage l(x, u_k, p) dt  +  Phi(x_N, p)

@@ -18,7 +18,7 @@
 namespace climb::solver {
 
 enum class WarmStart {
-    Keep,        // start from the previous solution as it is (spec section 7: best for RTI)
+    Keep,        // start from the previous solution as it is (docs/method.md §7: best for RTI)
     Shift,       // move it one stage forward in time, repeating the last input
     Fractional,  // move it forward by shift_fraction of a stage (the update period), interpolating
 };

@@ -3,7 +3,7 @@
 // Hessian), solves the stage-wise QP with its bounds by BoxQp (interior point
 // over Riccati on fixed-size matrices), and takes the step through a
 // backtracking line search on the l1 merit function J + mu sum |defects|
-// (spec section 8: full steps chatter and drop the robot).
+// (docs/method.md §8: full steps chatter and drop the robot).
 //
 // `rti` is this with one iteration per update (more on demand when the KKT
 // residual stays above a threshold); `sqp` iterates to convergence.

@@ -11,7 +11,7 @@ namespace climb::solver {
 namespace {
 
 // The nominal pose moved, in the least-squares sense, so that every tip sits on
-// its start hold (spec section 2): Levenberg-Marquardt on |tips(x) - holds|^2
+// its start hold (docs/method.md §2): Levenberg-Marquardt on |tips(x) - holds|^2
 // within the joint limits, first with a small pull towards the nominal pose,
 // which keeps the redundant joints put, then without it, so that holds within
 // reach are met exactly (the pull alone left every tip ~7 mm short of holds the

@@ -1,4 +1,4 @@
-// The reference scenario of spec section 6 built in code, as the solver tests use it:
+// The reference scenario of docs/method.md §6 built in code, as the solver tests use it:
 // the walls (WallHold arrays; every limb may use every hold; walls/grid.yaml and
 // walls/random60.yaml hold exactly these holds, tests/test_wall_file.cpp checks it),
 // and the reference climbing OCP at a sample state.

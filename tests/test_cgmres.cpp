@@ -296,7 +296,7 @@ TEST(CgmresClimbing, RegistryBuildsIt) {
     EXPECT_THROW(opt->solve(ocp, x0.data()), std::invalid_argument) << "no update period: neither set nor shift_fraction";
 }
 
-// The closed loop of spec section 4 with cgmres at dt_ctrl 0.01 (C/GMRES wants small
+// The closed loop of docs/method.md §4 with cgmres at dt_ctrl 0.01 (C/GMRES wants small
 // steps): the grid wall hold by hold (the bar of test_closed_loop.cpp).
 TEST(CgmresClimbing, ClimbsTheGridWallHoldByHold) {
     const climb_model* m = climb_model_find("patent10");

@@ -1,4 +1,4 @@
-// Closed-loop climbs on the reference walls of spec section 6 (coarse dt_ctrl to
+// Closed-loop climbs on the reference walls of docs/method.md §6 (coarse dt_ctrl to
 // stay quick in CI): the default configuration climbs both hold by hold over seeded
 // start perturbations; the patent's rule climbs and reports its figures; a solver
 // that cannot solve is reported per update and the run still ends cleanly.
@@ -62,7 +62,7 @@ TEST(ClosedLoop, FailingSolverIsReportedAndTheRunEnds) {
 // The default configuration climbs both reference walls hold by hold (issue 3's
 // bar): at least three limbs holding 85% of the time, never fewer than two, no limb
 // re-grasping lower than its previous hold, the goal within the time limit. The
-// first escape is a branch point (spec section 7), so over perturbed starts.
+// first escape is a branch point (docs/method.md §7), so over perturbed starts.
 class HoldByHold : public ::testing::TestWithParam<std::tuple<std::string, unsigned>> {};
 
 TEST_P(HoldByHold, DefaultConfigurationClimbsHoldByHold) {
@@ -111,7 +111,7 @@ TEST(ClosedLoop, LaggingPlantStillClimbsHoldByHold) {
 
 // A climb needs support. On a MoonBoard route (holds 0.4-0.8 m apart) the patent's
 // rule winds up every Qh, then throws the body up the wall with every limb off its
-// hold (spec section 7's frog): without gravity the body floats towards the goal,
+// hold (docs/method.md §7's frog): without gravity the body floats towards the goal,
 // and that is no climb.
 TEST(ClosedLoop, FloatingClimbIsLostSupport) {
     const climb_model* m = climb_model_find("patent10");

@@ -244,8 +244,8 @@ TEST(IpoptClimbing, CvodesIntegratorReachesSqpOptimum) {
     expect_same_optimum(*ipopt, r, *sqp, s);
 }
 
-// The closed loop of spec section 4 with ipopt every update (the converged
-// solver spec section 8 measured the arbitration with), at dt_ctrl 0.05.
+// The closed loop of docs/method.md §4 with ipopt every update (the converged
+// solver docs/method.md §8 measured the arbitration with), at dt_ctrl 0.05.
 TEST(IpoptClimbing, ClosedLoopClimbsTheGridWall) {
     const climb_model* m = climb_model_find("patent10");
     ASSERT_NE(m, nullptr);

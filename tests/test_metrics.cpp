@@ -1,4 +1,4 @@
-// Climb metrics (spec §5) on hand-built histories with known answers.
+// Climb metrics (docs/method.md §5) on hand-built histories with known answers.
 #include "solver/metrics.h"
 
 #include <gtest/gtest.h>

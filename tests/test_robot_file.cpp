@@ -54,7 +54,7 @@ void expect_parent_first(const RobotDescription& robot, const std::vector<int>& 
     }
 }
 
-// patent10 and patent10_lag share this geometry (shared/spec/climbing-nmpc.md section 2).
+// patent10 and patent10_lag share this geometry (docs/method.md §2).
 void expect_patent10_geometry(const RobotDescription& robot) {
     const double pi = std::acos(-1.0);
     const std::vector<std::string> names = {

@@ -1,7 +1,7 @@
 // Wall files: every broken case is refused with its file, line and field; every error of
 // a file is reported; walls round-trip exactly through write/load; the content hash ignores
 // layout and provenance but sees every change to what a climb depends on; the shipped walls
-// validate and the reference walls hold exactly spec section 6's holds; `climb walls`.
+// validate and the reference walls hold exactly docs/method.md §6's holds; `climb walls`.
 #include <gtest/gtest.h>
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// The potential field of spec section 3, as one tip sees it over all holds:
+// The potential field of docs/method.md §3, as one tip sees it over all holds:
 //   W(x, y) = sum_j (1 - s_j / (1 + sigma ((x - hx_j)^2 + (y - hy_j)^2)))^2
 // far from every hold W -> N (the hold count); a hold of stability s takes up to s(2 - s)
 // off it at its centre. The picture shows the depth N - W.

@@ -450,7 +450,7 @@ Image ClimbPainter::draw(const View& v) {
             for (int i = 0; i < 10; ++i)
                 gl.rect((panel_x0 + i * 4.5 * u) * k, (y + lh * 0.2) * k, (panel_x0 + (i + 1) * 4.5 * u) * k, (y + lh * 0.8) * k,
                         field_color(i / 9.0));
-            key("potential field W of spec §3: darker = deeper well; contour lines");
+            key("potential field W of docs/method.md §3: darker = deeper well; contour lines");
         }
         y += 6 * u;
     }

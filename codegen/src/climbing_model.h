@@ -1,4 +1,4 @@
-// The climbing model of shared/spec/climbing-nmpc.md sections 2-3, built
+// The climbing model of docs/method.md §2-3, built
 // symbolically from a robot description: limb-tree kinematics, dynamics and its
 // fixed-step discretisation, the potential-field cost, and every derivative the
 // solvers use, each as a CFunction ready for the emitter.

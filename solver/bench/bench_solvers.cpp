@@ -1,5 +1,5 @@
 // climb-bench-solvers: per-update solve time of every optimiser and prediction
-// integrator, measured over closed-loop climbs of the grid wall of spec section 6
+// integrator, measured over closed-loop climbs of the grid wall of docs/method.md §6
 // (hold phases and escapes both), and how rti's time grows with the number of
 // stages and of holds. Prints a table; --csv FILE also writes the rows.
 #include <CLI/CLI.hpp>

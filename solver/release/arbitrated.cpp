@@ -8,7 +8,7 @@
 
 namespace climb::solver {
 
-// The release arbitration of spec section 8, as state carried between updates:
+// The release arbitration of docs/method.md §8, as state carried between updates:
 //  * one limb at a time may let go: the holding limb with the largest Qh (ties
 //    to the lowest tip); it stays designated until it grasps a new hold;
 //  * its field sums only the free holds above the one it left (a foot's only

@@ -1,4 +1,4 @@
-// The release arbitration (spec section 8 with this project's changes, README
+// The release arbitration (docs/method.md §8 with this project's changes, README
 // "Release rules"): one limb at a time lets go, its field sums only the free
 // holds it may climb to, every other limb's field holds only its own hold.
 #pragma once

@@ -1,5 +1,5 @@
 // The patent's rule exactly: every limb sees every hold it may use, every Qh
-// acts with its weight, no clamps and no arbitration (spec section 7: it climbs
+// acts with its weight, no clamps and no arbitration (docs/method.md §7: it climbs
 // in bursts, all limbs letting go together).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Reference model and cost, spec sections 2-3. See reference_model.h for the
+// Reference model and cost, docs/method.md §2-3. See reference_model.h for the
 // chain formulas every derivative below is built from.
 #include "reference_model.h"
 

@@ -1,5 +1,5 @@
 // Hand-written reference implementation of the climbing model and cost
-// (spec /work/shared/spec/climbing-nmpc.md, sections 2 and 3).
+// (docs/method.md §2-3).
 //
 // Purpose: ground truth for the code generator's tests and the "hand-written
 // Eigen" competitor in the benchmarks. Everything is written directly from

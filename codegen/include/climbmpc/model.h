@@ -35,7 +35,7 @@
  *        Qh[ntips+1] Sm[ntips] Smf[ntips] Sh[ntips+1] Su[nu] sigma [v_ref]
  *    (v_ref only for a predicted-Qh model, where Qh is unused; see above).
  *
- * Cost (shared/spec/climbing-nmpc.md section 3), with qdot the configuration speed
+ * Cost (docs/method.md §3), with qdot the configuration speed
  * (u for the kinematic model, the speed states for a lag model):
  *    l(x,u,p) = sum_k Sm_k W_k(p_k(x)) - sum_k Sh_k Qh_k v_k,y - Sh_w Qh_w qdot_wy
  *               + sum_i Su_i u_i^2,      v_k,y = (d p_k,y / d x) qdot
