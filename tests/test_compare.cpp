@@ -5,7 +5,10 @@
 
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "reports/compare.h"
+#include "reports/report.h"
 #include "reports/report_command.h"
 #include "reports_test_util.h"
 
@@ -222,4 +225,31 @@ TEST(Compare, WithoutSolveTimesJudgesNoTiming) {
         EXPECT_EQ(r.verdict, Verdict::Same);
     }
     EXPECT_NE(slurp(fs::path(dir).parent_path().string() + "/compare.html").find("no solve_times/"), std::string::npos);
+}
+
+// A run that climbed and now loses support is a regression that says so; the report
+// names the time it lost support.
+TEST(Compare, LostSupportIsARegressionAndTheReportSaysWhen) {
+    const std::string dir = small_sweep();
+    const std::string cand = copy_folder(dir, "lost");
+    const std::string lost = run_ids(dir)[0];
+    edit_csv(cand + "/runs.csv", [&](std::vector<std::string>& row, const std::map<std::string, std::size_t>& c) {
+        if (row[c.at("run_id")] != lost) return;
+        row[c.at("climbed")] = "false";
+        row[c.at("climb_time_s")] = "";
+        row[c.at("status")] = "lost_support";
+        row[c.at("lost_support_s")] = "4.25";
+    });
+    const Outcome o = compare(dir, cand);
+    EXPECT_EQ(o.code, 1) << o.out << o.err;
+    EXPECT_EQ(with_verdict(o.cmp, Verdict::Regressed), (std::set<std::string>{lost})) << o.out;
+    for (const RunComparison& r : o.cmp.matched)
+        if (r.cand->run_id == lost)
+            EXPECT_NE(std::find(r.regressions.begin(), r.regressions.end(), "no longer climbs: loses support (best " +
+                                                                                  fmt::format("{:.2f}", r.cand->best_height_m) + " m)"),
+                      r.regressions.end());
+    ReportOptions ro;
+    ro.results_dir = cand;
+    const ReportFiles files = write_report(ro);
+    EXPECT_NE(slurp(files.html).find("no: lost support at 4.25 s"), std::string::npos);
 }
