@@ -42,7 +42,7 @@ Ocp reference_ocp(const climb_model& model);
 enum class SolveStatus {
     Converged,         // KKT residual below the tolerance
     IterationLimit,    // stopped at the iteration cap (normal for RTI)
-    QpFailed,          // the QP had no positive-definite reduced Hessian, even regularised
+    QpFailed,          // the QP had no positive-definite reduced Hessian (exact Hessian: no descent step), even regularised
     LineSearchFailed,  // no step decreased the merit function
     NonFinite,         // NaN or infinity in the problem data or the iterate
 };

@@ -7,6 +7,18 @@
 //
 // `rti` is this with one iteration per update (more on demand when the KKT
 // residual stays above a threshold); `sqp` iterates to convergence.
+//
+// Exact-Hessian QPs are inertia-corrected (Ipopt's rule, Wachter & Biegler 2006,
+// section 3.1): the exact Hessian is indefinite where a limb escapes a well (the
+// speed terms' curvature, scaled by Qh), and there the QP's solution need not be a
+// descent direction of the merit. A step is taken only if the QP's reduced Hessian
+// is positive definite (Riccati) and the step descends the merit; otherwise
+// delta I is added to the whole Hessian (states and inputs), delta from 1e-4
+// (x100) in the first such iteration of a solve and from a third of the last one
+// (x8) after that, up to 1e4. When `sqp` switched to the exact Hessian itself
+// (exact_hessian_kkt) and that step still fails (no delta up to 1e4, or no
+// decrease along it), the iteration takes the tip-space (PSD) step instead, and
+// the exact Hessian comes back once the KKT residual is below exact_hessian_kkt.
 #pragma once
 
 #include <chrono>
@@ -63,6 +75,9 @@ public:
         x0_ = Eigen::Map<const VecX>(x0);
 
         hessian_ = ocp.hessian;
+        delta_last_ = 0.0;
+        // sqp's own switch to the exact Hessian (the OCP asked for the tip-space one).
+        const bool switches = options_.exact_hessian_kkt > 0 && ocp.hessian == Hessian::TipSpace;
         for (int it = 0;; ++it) {
             // Near the optimum the exact Hessian gives Newton's quadratic convergence,
             // where the tip-space one (no speed-term curvature) is only linear.
@@ -87,12 +102,17 @@ public:
                 st.status = SolveStatus::IterationLimit;
                 break;
             }
-            if (!solve_qp(ocp, st)) {
-                st.status = SolveStatus::QpFailed;
-                break;
+            SolveStatus failure = SolveStatus::Converged;
+            bool stepped = step(ocp, cost, st, failure);
+            if (!stepped && switches && hessian_ == Hessian::Exact) {
+                // The exact Hessian's step failed even inertia-corrected: this iteration
+                // takes the tip-space step (PSD: a descent direction) from the same iterate.
+                hessian_ = ocp.hessian;
+                linearise(ocp);
+                stepped = step(ocp, cost, st, failure);
             }
-            if (!line_search(ocp, cost, st)) {
-                st.status = SolveStatus::LineSearchFailed;
+            if (!stepped) {
+                st.status = failure;
                 break;
             }
             st.iterations = it + 1;
@@ -117,6 +137,7 @@ private:
     VecX x0_;
     double mu_ = 1.0;  // merit penalty
     Hessian hessian_ = Hessian::TipSpace;  // of this iteration
+    double delta_last_ = 0.0;  // the last inertia correction of this solve (0: none yet)
     bool initialised_ = false;
 
     double* x(std::vector<double>& v, int k) { return v.data() + k * NX; }
@@ -170,7 +191,7 @@ private:
 
     double linearise(const Ocp& ocp) { return objective(ocp, X_, U_, true, stage_); }
 
-    double defect_norm1(std::vector<double>& X, const std::vector<StageResult>& st) const {
+    double defect_norm1(const std::vector<double>& X, const std::vector<StageResult>& st) const {
         double c = 0.0;
         for (int i = 0; i < NX; ++i) c += std::fabs(x0_[i] - X[i]);
         for (int k = 0; k < N_; ++k)
@@ -200,7 +221,20 @@ private:
         return std::max(r, rN.cwiseAbs().maxCoeff());
     }
 
-    bool solve_qp(const Ocp& ocp, SolveStats& st) {
+    // One QP step and its line search; on failure, which one failed.
+    bool step(const Ocp& ocp, double cost, SolveStats& st, SolveStatus& failure) {
+        if (!solve_qp(ocp, cost, st)) {
+            failure = SolveStatus::QpFailed;
+            return false;
+        }
+        if (!line_search(ocp, cost, st)) {
+            failure = SolveStatus::LineSearchFailed;
+            return false;
+        }
+        return true;
+    }
+
+    bool solve_qp(const Ocp& ocp, double cost, SolveStats& st) {
         auto& P = qp_.qp;
         for (int k = 0; k < N_; ++k) {
             const StageResult& s = stage_[k];
@@ -229,7 +263,9 @@ private:
         P.kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && NX == NU;
         P.h = ocp.stage_length();
         const VecX dx0 = x0_ - Eigen::Map<const VecX>(X_.data());
-        // Regularise only as far as needed (an exact Hessian can be indefinite).
+        if (hessian_ == Hessian::Exact) return solve_qp_inertia_corrected(dx0, cost, st);
+        // The tip-space Hessian is PSD with 2 Su on the input diagonal: regularise only
+        // if the QP still needs it.
         double reg = options_.regularisation;
         for (int attempt = 0; attempt < 6; ++attempt) {
             P.regularisation = reg;
@@ -242,14 +278,46 @@ private:
         return false;
     }
 
-    // Backtracking on the l1 merit; on success the iterate and multipliers move.
-    bool line_search(const Ocp& ocp, double cost, SolveStats& st) {
+    // The exact Hessian's QP, with delta I added to the whole Hessian as far as needed
+    // for a positive definite reduced Hessian and a step that descends the merit
+    // (Ipopt's inertia correction: delta from 1e-4, x100, in the first corrected
+    // iteration of a solve; then from a third of the last delta, x8; at most 1e4).
+    // A slope within rounding of the cost counts as descent (the line search allows
+    // for the same rounding).
+    bool solve_qp_inertia_corrected(const VecX& dx0, double cost, SolveStats& st) {
+        auto& P = qp_.qp;
+        double delta = 0.0;
+        for (;;) {
+            for (int k = 1; k <= N_; ++k) {
+                const double* H = k < N_ ? stage_[k].hess.data() : HN_.data();
+                const int ld = k < N_ ? NX + NU : NX;
+                for (int i = 0; i < NX; ++i) P.Q[k](i, i) = H[i * ld + i] + delta;
+            }
+            P.regularisation = options_.regularisation + delta;
+            if (qp_.solve(dx0)) {
+                st.qp_iterations += qp_.iterations;
+                double mu;
+                if (merit_derivative(mu) < kRounding * std::fabs(cost)) {
+                    if (delta > 0) delta_last_ = delta;
+                    return true;
+                }
+            }
+            if (delta == 0.0) delta = delta_last_ > 0 ? std::max(kDeltaMin, delta_last_ / 3) : kDeltaFirst;
+            else delta *= delta_last_ > 0 ? 8 : 100;
+            if (delta > kDeltaMax) return false;
+        }
+    }
+    static constexpr double kDeltaFirst = 1e-4, kDeltaMin = 1e-8, kDeltaMax = 1e4;
+    static constexpr double kRounding = 1e-12;  // relative rounding of the cost
+
+    // Directional derivative of the l1 merit along the QP step, with the penalty mu
+    // the step's multipliers ask for: the cost's slope, and the defects, which the
+    // linearised step removes entirely.
+    double merit_derivative(double& mu) const {
         const auto& P = qp_.qp;
         double lambda_max = 0.0;
         for (const auto& l : P.lambda) lambda_max = std::max(lambda_max, l.cwiseAbs().maxCoeff());
-        mu_ = std::max(mu_, 2.0 * lambda_max + 1e-3);
-        // Directional derivative of the merit along the QP step: the cost's slope,
-        // and the defects, which the linearised step removes entirely.
+        mu = std::max(mu_, 2.0 * lambda_max + 1e-3);
         double slope = 0.0;
         for (int k = 0; k < N_; ++k) {
             const std::vector<double>& g = stage_[k].grad;
@@ -257,9 +325,14 @@ private:
             for (int i = 0; i < NU; ++i) slope += g[NX + i] * P.du[k][i];
         }
         for (int i = 0; i < NX; ++i) slope += gN_[i] * P.dx[N_][i];
-        const double c0 = defect_norm1(X_, stage_);
-        const double merit0 = cost + mu_ * c0;
-        const double dmerit = slope - mu_ * c0;
+        return slope - mu * defect_norm1(X_, stage_);
+    }
+
+    // Backtracking on the l1 merit; on success the iterate and multipliers move.
+    bool line_search(const Ocp& ocp, double cost, SolveStats& st) {
+        const auto& P = qp_.qp;
+        const double dmerit = merit_derivative(mu_);
+        const double merit0 = cost + mu_ * defect_norm1(X_, stage_);
         double alpha = 1.0;
         for (int cut = 0; cut <= options_.max_line_search_cuts; ++cut, alpha *= 0.5) {
             for (int k = 0; k <= N_; ++k)
@@ -269,7 +342,7 @@ private:
             const double merit = objective(ocp, Xt_, Ut_, false, trial_) + mu_ * defect_norm1(Xt_, trial_);
             // Armijo, with room for rounding: near the optimum the predicted decrease is
             // below what the cost (hundreds) can resolve, and a step must still be taken.
-            const double rounding = 1e-12 * std::fabs(merit0);
+            const double rounding = kRounding * std::fabs(merit0);
             if (std::isfinite(merit) && merit <= merit0 + 1e-4 * alpha * std::min(dmerit, 0.0) + rounding) {
                 X_.swap(Xt_);
                 U_.swap(Ut_);
