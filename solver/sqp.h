@@ -151,7 +151,12 @@ private:
     }
 
     // The plan moved forward by `fraction` of a stage: linear interpolation between
-    // stages (states and inputs), the last input repeated, the end state re-predicted.
+    // stages (states and inputs), the last input repeated, the end state re-predicted
+    // and clamped into the joint limits. The interpolated states stay inside the boxes;
+    // a re-predicted end state outside them made an iterate the QP must first pull back
+    // into its box, a step the l1 merit (defects only) saw as an ascent: every cut of the
+    // line search failed (random60, release=patent, sqp with fractional warm starts: 7
+    // updates of 656). Clamped, the end state's defect is what the merit sees.
     void shift(const Ocp& ocp, double fraction) {
         for (int k = 0; k < N_; ++k) {
             double* xk = x(X_, k);
@@ -163,7 +168,9 @@ private:
                 for (int i = 0; i < NU; ++i) uk[i] += fraction * (un[i] - uk[i]);
             }
         }
-        m_.step(x(X_, N_ - 1), u(U_, N_ - 1), ocp.stage_length(), x(X_, N_));
+        double* xN = x(X_, N_);
+        m_.step(x(X_, N_ - 1), u(U_, N_ - 1), ocp.stage_length(), xN);
+        for (int i = 0; i < NX; ++i) xN[i] = std::clamp(xN[i], ocp.x_lower[i], ocp.x_upper[i]);
     }
 
     void integrate(const Ocp& ocp, const double* xk, const double* uk, bool derivatives, StageResult& out) {
