@@ -1,16 +1,22 @@
 // rti and sqp: on a linear-quadratic problem whose optimum is computed
 // independently (a dense solve), with active input bounds against the KKT
 // conditions, and on the reference climbing OCP, where repeated RTI iterations
-// must reach SQP's optimum.
+// must reach SQP's optimum; sqp along closed-loop climbs through escapes (every
+// update converged), and a shifted warm start inside the joint limits.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
 
 #include "climbmpc/model.h"
 #include "lq_problem.h"
 #include "reference_scenario.h"
+#include "solver/closed_loop.h"
 #include "solver/optimizer.h"
 #include "solver/sqp.h"
 
@@ -83,4 +89,97 @@ TEST(SqpClimbing, RepeatedRtiReachesSqpOptimumOnTheReferenceOcp) {
     ASSERT_EQ(r.status, SolveStatus::Converged) << to_string(r.status) << " kkt " << r.kkt;
     for (std::size_t i = 0; i < sqp->inputs().size(); ++i) EXPECT_NEAR(rti->inputs()[i], sqp->inputs()[i], 1e-5) << i;
     EXPECT_NEAR(r.cost, s.cost, 1e-8 * std::fabs(s.cost));
+}
+
+// sqp along closed-loop climbs (dt_ctrl 0.05), over the stretches where it used to
+// stop short of convergence: escapes from holds, where the exact Hessian (taken
+// below a KKT residual of 0.1) is indefinite. Before its inertia correction each
+// stretch had an update whose line search failed at every cut (the QP's step an
+// ascent direction, d'Hd < 0), at t = 4.25, 9.5, 12.95 and 20.7 s in the order below
+// (and the first one an update of over 150 iterations, crawling with the input block
+// regularised by 100). The whole climbs of both walls and rules are measured in README.
+struct ClimbStretch {
+    const char* wall;
+    Release release;
+    unsigned seed;   // > 0: start perturbed by 1e-3 rad
+    double seconds;  // the stretch: from the start to here
+};
+
+void PrintTo(const ClimbStretch& s, std::ostream* os) {
+    *os << s.wall << (s.release == Release::Patent ? " patent" : " arbitrated") << " seed " << s.seed << ", "
+        << s.seconds << " s";
+}
+
+class SqpAlongClimbs : public testing::TestWithParam<ClimbStretch> {};
+
+TEST_P(SqpAlongClimbs, ConvergesAtEveryUpdate) {
+    const ClimbStretch& s = GetParam();
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    ClimbOptions o;
+    o.optimizer = "sqp";
+    o.release = s.release;
+    o.dt_ctrl = 0.05;
+    o.time_limit = s.seconds;
+    o.start_perturbation = s.seed ? 1e-3 : 0.0;
+    o.seed = s.seed;
+    o.record_trace = true;
+    const ClimbResult r = climb::solver::climb(*m, std::string(s.wall) == "grid" ? grid_wall() : random60_wall(), o);
+    ASSERT_GE(r.trace.size(), static_cast<std::size_t>(s.seconds / o.dt_ctrl) - 1);
+    int not_converged = 0, most_iterations = 0;
+    for (const ClimbTraceRow& row : r.trace) {
+        most_iterations = std::max(most_iterations, row.iterations);
+        if (std::string(row.status) == to_string(SolveStatus::Converged)) continue;
+        if (++not_converged <= 5)
+            ADD_FAILURE() << "t " << row.t << " s: " << row.status << ", KKT " << row.kkt << " after " << row.iterations
+                          << " iterations";
+    }
+    EXPECT_EQ(not_converged, 0) << "of " << r.trace.size() << " updates";
+    EXPECT_EQ(r.solver_failures, 0);
+    EXPECT_LT(most_iterations, 150);  // the cap is 300; over whole climbs now at most 77
+}
+
+INSTANTIATE_TEST_SUITE_P(Escapes, SqpAlongClimbs,
+                         testing::Values(ClimbStretch{"grid", Release::Patent, 7, 6.0},
+                                         ClimbStretch{"random60", Release::Patent, 0, 10.0},
+                                         ClimbStretch{"grid", Release::Arbitrated, 0, 13.5},
+                                         ClimbStretch{"random60", Release::Arbitrated, 0, 21.0}),
+                         [](const testing::TestParamInfo<ClimbStretch>& info) {
+                             return std::string(info.param.wall) +
+                                    (info.param.release == Release::Patent ? "_patent" : "_arbitrated") + "_seed" +
+                                    std::to_string(info.param.seed);
+                         });
+
+// A shifted warm start re-predicts the end state from the last input; it stays inside
+// the joint limits (outside, the QP's pull back into the box was an ascent of the l1
+// merit and the line search failed at every cut).
+TEST(SqpClimbing, ShiftedWarmStartKeepsTheEndStateInsideTheJointLimits) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    const Ocp ocp = climbing_ocp(*m);
+    const int N = ocp.stages, nx = m->nx, nu = m->nu;
+    ASSERT_TRUE(std::isfinite(ocp.x_upper[0]));
+    std::vector<double> X, U(N * nu, 0.0);
+    for (int k = 0; k <= N; ++k) X.insert(X.end(), m->x_nominal, m->x_nominal + nx);
+    X[N * nx] = ocp.x_upper[0];   // the end state at the torso's upper limit ...
+    U[(N - 1) * nu] = ocp.u_upper[0];  // ... and the last input pushing it further
+    OptimizerOptions o = default_options("sqp");
+    o.warm_start = WarmStart::Shift;
+    o.max_iterations = 0;  // the warm start only
+    auto sqp = make_optimizer("sqp", *m, N, &o);
+    sqp->set_guess(X, U);
+    sqp->solve(ocp, X.data());
+    const std::vector<double>& shifted = sqp->states();
+    EXPECT_NEAR(shifted[(N - 1) * nx], ocp.x_upper[0], 1e-12);  // moved one stage forward
+    for (int i = 0; i < nx; ++i) {
+        EXPECT_LE(shifted[N * nx + i], ocp.x_upper[i]) << i;
+        EXPECT_GE(shifted[N * nx + i], ocp.x_lower[i]) << i;
+    }
+    EXPECT_EQ(shifted[N * nx], ocp.x_upper[0]);  // clamped, where the step alone leaves the box
+
+    o.max_iterations = default_options("sqp").max_iterations;
+    auto converged = make_optimizer("sqp", *m, N, &o);
+    converged->set_guess(X, U);
+    const SolveStats st = converged->solve(ocp, X.data());
+    EXPECT_EQ(st.status, SolveStatus::Converged) << to_string(st.status) << " kkt " << st.kkt;
 }
