@@ -8,15 +8,22 @@ cd "$root"
 bash scripts/install-deps.sh
 
 jobs="$(nproc)"
-run_suite() {  # name, extra cmake flags...
-  local name="$1"; shift
+run_suite() {  # name, ctest exclusion regex ("" none), extra cmake flags...
+  local name="$1" exclude="$2"; shift 2
   echo "== $name build ==" >&2
   cmake -S . -B "build/$name" -G Ninja "$@" >/dev/null
   cmake --build "build/$name" -j "$jobs"
   echo "== $name tests ==" >&2
-  ctest --test-dir "build/$name" --output-on-failure -j "$jobs"
+  ctest --test-dir "build/$name" --output-on-failure -j "$jobs" ${exclude:+-E "$exclude"}
 }
 
-run_suite release -DCMAKE_BUILD_TYPE=Release
+run_suite release "" -DCMAKE_BUILD_TYPE=Release
+# Under the sanitizers, the end-to-end tests that re-run whole sweeps or long climbs
+# through code the other tests already cover (they take 3-10x longer there: over
+# half of CI's time at 5150763) run in the release suite only; every unit,
+# derivative, parser, results-folder and single-climb test runs in both.
+asan_skip='ClimbCli\.SameSweepGivesTheSameCsvWithOneOrTwoJobs|ClimbCli\.ResumeAfterAKilledSweep|IpoptClimbing\.ClosedLoop'
+asan_skip+='|Report\.ReducedDefaultSweep|Compare\.(DegradedCopy|SolveTimeRegression|RunsOnOneSide|MatchesByColumns|CommandLine|WithoutSolveTimes|LostSupport)'
+asan_skip+='|CgmresClimbing\.ClimbsTheGridWall|NloptClosedLoop'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  run_suite asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLIMB_SANITIZE=ON
+  run_suite asan "$asan_skip" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLIMB_SANITIZE=ON
