@@ -7,7 +7,7 @@ add_library(climb_codegen_core STATIC
   src/emit_c.cpp
   src/robot_description.cpp
   src/climbing_model.cpp)
-target_include_directories(climb_codegen_core PUBLIC src)
+target_include_directories(climb_codegen_core PUBLIC src PRIVATE include)
 target_link_libraries(climb_codegen_core PUBLIC yaml-cpp)
 
 add_executable(climb-codegen src/main.cpp)

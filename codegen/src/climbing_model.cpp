@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "climbmpc/model.h"
 #include "diff.h"
 
 namespace climb::codegen {
@@ -46,8 +47,12 @@ ClimbingModel::ClimbingModel(const RobotDescription& robot) : robot_(robot) {
     layout_.sh = layout_.smf + nt;
     layout_.su = layout_.sh + nt + 1;
     layout_.sigma = layout_.su + nu_;
-    layout_.vref = predicted ? layout_.sigma + 1 : -1;
-    layout_.np = (predicted ? layout_.vref : layout_.sigma) + 1;
+    layout_.floor = layout_.sigma + 1;
+    layout_.floor_y = layout_.floor + 1;
+    layout_.wall_xmin = layout_.floor_y + 1;
+    layout_.wall_xmax = layout_.wall_xmin + 1;
+    layout_.vref = predicted ? layout_.wall_xmax + 1 : -1;
+    layout_.np = (predicted ? layout_.vref : layout_.wall_xmax) + 1;
 
     x_ = inputs(g_, "x", nx_);
     u_ = inputs(g_, "u", nu_);
@@ -191,7 +196,7 @@ int ClimbingModel::stage_cost(const Vec& x, const Vec& u) {
     const int waist = ntips();
     l = g_.sub(l, g_.mul(g_.mul(p_[layout_.sh + waist], qh_weight(x, waist)), vy[waist]));
     for (int i = 0; i < nu_; ++i) l = g_.add(l, g_.mul(p_[layout_.su + i], g_.mul(u[i], u[i])));
-    return l;
+    return g_.add(l, boundary_penalty(x));
 }
 
 int ClimbingModel::terminal_cost(const Vec& x) {
@@ -199,7 +204,73 @@ int ClimbingModel::terminal_cost(const Vec& x) {
     int phi = g_.zero();
     for (int k = 0; k < ntips(); ++k)
         phi = g_.add(phi, g_.mul(p_[layout_.smf + k], well(k, t[2 * k], t[2 * k + 1])));
-    return phi;
+    return g_.add(phi, boundary_penalty(x));
+}
+
+namespace {
+
+// The signed distances d into the allowed region of one joint point (px, py) from
+// the bounds {floor_y, x_min, x_max}, each with the coordinate it moves with (0 = x, 1 = y).
+struct BoundaryTerm {
+    int d, coordinate;
+};
+
+std::vector<BoundaryTerm> boundary_terms(Graph& g, const std::vector<int>& bounds, int px, int py) {
+    return {{g.sub(py, bounds[0]), 1}, {g.sub(px, bounds[1]), 0}, {g.sub(bounds[2], px), 0}};
+}
+
+// q = (d - sqrt(d^2 + eps^2)) / 2, a smooth min(0, d): h(d) = q^2 (climbmpc/model.h).
+int smooth_min0(Graph& g, int d, int* root = nullptr) {
+    const int s = g.sqrt(g.add(g.mul(d, d), g.constant(CLIMB_BOUNDARY_EPS * CLIMB_BOUNDARY_EPS)));
+    if (root) *root = s;
+    return g.mul(g.constant(0.5), g.sub(d, s));
+}
+
+}  // namespace
+
+int ClimbingModel::boundary_penalty(const Vec& x) {
+    const Vec pts = link_points(x);
+    const Vec bounds{p_[layout_.floor_y], p_[layout_.wall_xmin], p_[layout_.wall_xmax]};
+    int sum = g_.zero();
+    for (std::size_t i = 0; i < pts.size(); i += 2)
+        for (const BoundaryTerm& b : boundary_terms(g_, bounds, pts[i], pts[i + 1])) {
+            const int q = smooth_min0(g_, b.d);
+            sum = g_.add(sum, g_.mul(q, q));
+        }
+    return g_.mul(p_[layout_.floor], sum);
+}
+
+void ClimbingModel::add_boundary_curvature(const Vec& x, int n, Vec& H) {
+    const Vec pts = link_points(x);
+    const Vec J = jacobian(g_, pts, x);  // row-major 2 (nlinks+1) x nx
+    const Vec bounds{p_[layout_.floor_y], p_[layout_.wall_xmin], p_[layout_.wall_xmax]};
+    const int eps2 = g_.constant(CLIMB_BOUNDARY_EPS * CLIMB_BOUNDARY_EPS);
+    // Per point, the curvature of each coordinate (the sign of d does not matter in r' r).
+    for (std::size_t i = 0; i < pts.size(); i += 2) {
+        int c[2] = {g_.zero(), g_.zero()};
+        for (const BoundaryTerm& b : boundary_terms(g_, bounds, pts[i], pts[i + 1])) {
+            // h'' = 2 q'^2 + 2 q q'' with q' = -q / s, q'' = -eps^2 / (2 s^3):
+            //     = q (2 q - eps^2 / s) / s^2, >= 0 (q <= 0); clamped at 0 against rounding.
+            int s = -1;
+            const int q = smooth_min0(g_, b.d, &s);
+            const int h2 = g_.div(g_.mul(q, g_.sub(g_.mul(g_.constant(2.0), q), g_.div(eps2, s))), g_.mul(s, s));
+            c[b.coordinate] = g_.add(c[b.coordinate], g_.max(h2, g_.zero()));
+        }
+        for (int coord = 0; coord < 2; ++coord) {
+            const int w = g_.mul(p_[layout_.floor], c[coord]);
+            const std::size_t row = (i + coord) * nx_;
+            for (int rr = 0; rr < nx_; ++rr) {
+                if (J[row + rr] == g_.zero()) continue;
+                const int wr = g_.mul(w, J[row + rr]);
+                for (int cc = 0; cc <= rr; ++cc) {
+                    if (J[row + cc] == g_.zero()) continue;
+                    const std::size_t k = static_cast<std::size_t>(rr) * n + cc;
+                    H[k] = g_.add(H[k], g_.mul(wr, J[row + cc]));
+                    H[static_cast<std::size_t>(cc) * n + rr] = H[k];
+                }
+            }
+        }
+    }
 }
 
 ClimbingModel::Vec ClimbingModel::tipspace_curvature(const Vec& x, int weight_offset, int n) {
@@ -296,7 +367,10 @@ void ClimbingModel::build_functions() {
     for (int c = 0; c < nx_; ++c) rows.push_back(c == nq_ - 1 ? g_.one() : g_.zero());
     add("vy_rows", "vertical-speed rows d p_k,y / d x (last: waist y), column-major (ntips+1) x nx",
         {X, "double *R"}, outputs("R", column_major(rows, nt + 1, nx_)));
-    add("link_points", "waist, then the far end of every link", {X, "double *xy"}, outputs("xy", link_points(x_)));
+    const Vec pts = link_points(x_);
+    add("link_points", "waist, then the far end of every link", {X, "double *xy"}, outputs("xy", pts));
+    add("link_points_jac", "joint-point Jacobian d link_points / d x, column-major 2 (nlinks+1) x nx",
+        {X, "double *J"}, outputs("J", column_major(jacobian(g_, pts, x_), static_cast<int>(pts.size()), nx_)));
 
     const Vec f = dynamics(x_, u_);
     add("dyn", "continuous dynamics xdot = f(x, u)", {X, U, "double *xdot"}, outputs("xdot", f));
@@ -326,19 +400,22 @@ void ClimbingModel::build_functions() {
         const std::size_t d = static_cast<std::size_t>(nx_ + i) * (nz + 1);
         Ht[d] = g_.mul(g_.constant(2.0), p_[layout_.su + i]);
     }
+    add_boundary_curvature(x_, nz, Ht);
     add("stage_cost_hess_tipspace", "stage cost, gradient and the convex tip-space Hessian",
         {X, U, P, HOLDS, NH, "double *l", "double *g", "double *H"}, join({cost_grad, outputs("H", Ht)}));
 
     const int phi = terminal_cost(x_);
     const Vec gphi = gradient(g_, phi, x_);
     const Outputs term_grad = join({{{"*phi", phi}}, outputs("g", gphi)});
+    Vec terminal_tipspace = tipspace_curvature(x_, layout_.smf, nx_);
+    add_boundary_curvature(x_, nx_, terminal_tipspace);
     add("terminal_cost", "terminal cost Phi(x, p)", {X, P, HOLDS, NH, "double *phi"}, {{"*phi", phi}});
     add("terminal_cost_hess", "terminal cost, gradient and exact Hessian in x",
         {X, P, HOLDS, NH, "double *phi", "double *g", "double *H"},
         join({term_grad, outputs("H", hessian_of_gradient(g_, gphi, x_))}));
     add("terminal_cost_hess_tipspace", "terminal cost, gradient and the convex tip-space Hessian",
         {X, P, HOLDS, NH, "double *phi", "double *g", "double *H"},
-        join({term_grad, outputs("H", tipspace_curvature(x_, layout_.smf, nx_))}));
+        join({term_grad, outputs("H", terminal_tipspace)}));
 
     int H = l;
     for (int i = 0; i < nx_; ++i) H = g_.add(H, g_.mul(lambda_[i], f[i]));
@@ -410,6 +487,10 @@ GeneratedRobot generate_robot(const RobotDescription& robot, const std::string& 
       << "#define " << U << "_P_SH " << pl.sh << "\n"
       << "#define " << U << "_P_SU " << pl.su << "\n"
       << "#define " << U << "_P_SIGMA " << pl.sigma << "\n"
+      << "#define " << U << "_P_FLOOR " << pl.floor << "\n"
+      << "#define " << U << "_P_FLOOR_Y " << pl.floor_y << "\n"
+      << "#define " << U << "_P_WALL_XMIN " << pl.wall_xmin << "\n"
+      << "#define " << U << "_P_WALL_XMAX " << pl.wall_xmax << "\n"
       << "#define " << U << "_P_VREF " << pl.vref << "\n\n"
       << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
       << "extern const climb_model climb_model_" << N << ";\n\n";
@@ -459,6 +540,7 @@ GeneratedRobot generate_robot(const RobotDescription& robot, const std::string& 
       << "    " << U << "_X_QH,\n"
       << "    " << U << "_P_QH, " << U << "_P_SM, " << U << "_P_SMF, " << U << "_P_SH, " << U << "_P_SU, " << U << "_P_SIGMA, "
       << U << "_P_VREF,\n"
+      << "    " << U << "_P_FLOOR, " << U << "_P_FLOOR_Y, " << U << "_P_WALL_XMIN, " << U << "_P_WALL_XMAX,\n"
       << "    link_names, link_parent, link_length, tip_names, tip_link, x_nominal, x_lower, x_upper,\n";
     for (std::size_t i = 0; i < model.functions().size(); ++i)
         c << "    " << model.functions()[i].name << (i + 1 < model.functions().size() ? ",\n" : "\n");

@@ -15,8 +15,9 @@
 namespace climb::codegen {
 
 // Offsets of the parameter blocks in p; vref is -1 unless Qh is predicted.
+// floor, floor_y, wall_xmin, wall_xmax: the boundary penalty's weight and bounds.
 struct ParamLayout {
-    int qh, sm, smf, sh, su, sigma, vref, np;
+    int qh, sm, smf, sh, su, sigma, floor, floor_y, wall_xmin, wall_xmax, vref, np;
 };
 
 class ClimbingModel {
@@ -52,6 +53,12 @@ private:
     int well(int tip, int px, int py, std::vector<int> derivative = {});
     int stage_cost(const Vec& x, const Vec& u);
     int terminal_cost(const Vec& x);
+    // The boundary penalty S_floor sum over every joint point of h(y - floor_y) +
+    // h(x - x_min) + h(x_max - x), h the smooth min(0, d)^2 (climbmpc/model.h).
+    int boundary_penalty(const Vec& x);
+    // Its tip-space curvature: sum S_floor max(h''(d), 0) r' r over the same terms,
+    // r the point coordinate's Jacobian row, added into the x block of an n x n matrix.
+    void add_boundary_curvature(const Vec& x, int n, Vec& H);
     // sum_k weight_k J_k' PSD(H_Wk) J_k over the x block of an n x n matrix
     Vec tipspace_curvature(const Vec& x, int weight_offset, int n);
 

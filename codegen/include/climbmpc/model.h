@@ -32,16 +32,29 @@
  *    spec's field where every limb sees every hold). mask is stored as a double
  *    holding an integer < 2^32.
  *  - p (np): the cost parameters, at the offsets in the table:
- *        Qh[ntips+1] Sm[ntips] Smf[ntips] Sh[ntips+1] Su[nu] sigma [v_ref]
- *    (v_ref only for a predicted-Qh model, where Qh is unused; see above).
+ *        Qh[ntips+1] Sm[ntips] Smf[ntips] Sh[ntips+1] Su[nu] sigma
+ *        S_floor floor_y x_min x_max [v_ref]
+ *    (v_ref only for a predicted-Qh model, where Qh is unused; see above). The
+ *    bounds must be finite: a side without an edge is CLIMB_NO_EDGE away (there
+ *    the penalty is exactly 0); S_floor = 0 turns the boundary off.
  *
  * Cost (shared/spec/climbing-nmpc.md section 3), with qdot the configuration speed
  * (u for the kinematic model, the speed states for a lag model):
  *    l(x,u,p) = sum_k Sm_k W_k(p_k(x)) - sum_k Sh_k Qh_k v_k,y - Sh_w Qh_w qdot_wy
- *               + sum_i Su_i u_i^2,      v_k,y = (d p_k,y / d x) qdot
+ *               + sum_i Su_i u_i^2 + B(x),      v_k,y = (d p_k,y / d x) qdot
  *    (Qh_k = p[p_qh + k] frozen, z_k + v_ref s predicted)
- *    Phi(x,p) = sum_k Smf_k W_k(p_k(x))
+ *    Phi(x,p) = sum_k Smf_k W_k(p_k(x)) + B(x)
  *    W_k(px,py) = sum_{j: mask_j has bit k} (1 - s_j / (1 + sigma |p - h_j|^2))^2
+ *
+ * The floor and the wall's side edges, as a smooth exterior penalty on every joint
+ * point c_i of link_points (the waist and each link's end, tips included):
+ *    B(x) = S_floor sum_i [ h(c_i,y - floor_y) + h(c_i,x - x_min) + h(x_max - c_i,x) ]
+ *    h(d) = ((d - sqrt(d^2 + eps^2)) / 2)^2,   eps = CLIMB_BOUNDARY_EPS
+ * a smooth min(0, d)^2: d^2 below the boundary (d << -eps), eps^2/4 on it, about
+ * eps^4 / (16 d^2) above; convex (0 < h'' < 2). It is in every optimiser's cost,
+ * so every optimiser sees the floor as a (soft) state constraint. The tip-space
+ * Hessians add S_floor max(h''(d), 0) r' r per term, r the point coordinate's
+ * Jacobian row (the term's exact 1x1 curvature chained through the point).
  */
 #ifndef CLIMBMPC_MODEL_H
 #define CLIMBMPC_MODEL_H
@@ -51,6 +64,10 @@ extern "C" {
 #endif
 
 #define CLIMB_HOLD_STRIDE 4
+/* The smoothing length (m) of the boundary penalty h (see above). */
+#define CLIMB_BOUNDARY_EPS 1e-3
+/* A bound this far (m) is no bound: h is exactly 0 at this distance. */
+#define CLIMB_NO_EDGE 1e6
 
 typedef enum { CLIMB_DYNAMICS_KINEMATIC = 0, CLIMB_DYNAMICS_ACTUATOR_LAG = 1 } climb_dynamics;
 
@@ -63,6 +80,8 @@ typedef struct climb_model {
     int x_qh;
     /* offsets of the parameter blocks in p; p_vref is -1 when Qh is frozen */
     int p_qh, p_sm, p_smf, p_sh, p_su, p_sigma, p_vref;
+    /* offsets of the boundary penalty's weight S_floor and its bounds floor_y, x_min, x_max */
+    int p_floor, p_floor_y, p_wall_xmin, p_wall_xmax;
 
     const char *const *link_names;  /* nlinks */
     const int *link_parent;         /* nlinks, -1 = waist */
@@ -78,6 +97,7 @@ typedef struct climb_model {
     void (*tips_jac)(const double *x, double *J);             /* (2*ntips) x nx */
     void (*vy_rows)(const double *x, double *R);              /* (ntips+1) x nx: d p_k,y / d x, last row the waist y */
     void (*link_points)(const double *x, double *xy);         /* 2*(nlinks+1): waist, then each link's end */
+    void (*link_points_jac)(const double *x, double *J);      /* (2*(nlinks+1)) x nx */
 
     /* Dynamics: continuous, and the generated fixed-step scheme (RK4, robot-file
        substeps) over a step h with forward sensitivities A = dx+/dx, B = dx+/du. */
@@ -94,7 +114,8 @@ typedef struct climb_model {
     void (*stage_cost_hess)(const double *x, const double *u, const double *p,
                             const double *holds, int n_holds, double *l, double *g, double *H);
     /* Exact value and gradient; Hessian: each tip's exact 2x2 well Hessian made
-       positive semi-definite, chained through the tip Jacobian, plus 2 diag(Su). */
+       positive semi-definite, chained through the tip Jacobian, plus 2 diag(Su),
+       plus the boundary terms' curvature (see above). */
     void (*stage_cost_hess_tipspace)(const double *x, const double *u, const double *p,
                                      const double *holds, int n_holds, double *l, double *g, double *H);
 
