@@ -46,6 +46,20 @@ public:
         for (int i = 0; i < m_.nu; ++i) s.p[m_.p_su + i] = uniform(0.1, 2);
         s.p[m_.p_sigma] = uniform(50, 150);
         if (m_.p_vref >= 0) s.p[m_.p_vref] = uniform(0, 0.3);
+        // The boundary penalty: a floor and side edges that cut through the body (joint
+        // points below the floor and outside the edges) or, half the time, pass within
+        // a few eps of a joint point (the curved part of h). The weight is of the
+        // wells' order, so that neither hides the other's errors.
+        std::vector<double> pts(2 * (m_.nlinks + 1));
+        m_.link_points(s.x.data(), pts.data());
+        auto near_point = [&](int coordinate) {
+            const int i = std::uniform_int_distribution<int>(0, m_.nlinks)(rng_);
+            return pts[2 * i + coordinate] + uniform(-3, 3) * CLIMB_BOUNDARY_EPS;
+        };
+        s.p[m_.p_floor] = uniform(1, 100);
+        s.p[m_.p_floor_y] = uniform(0, 1) < 0.5 ? near_point(1) : uniform(-0.1, 0.5);
+        s.p[m_.p_wall_xmin] = uniform(0, 1) < 0.5 ? near_point(0) : uniform(-0.5, 0.0);
+        s.p[m_.p_wall_xmax] = uniform(0, 1) < 0.5 ? near_point(0) : uniform(0.0, 0.5);
 
         std::vector<double> tips(2 * m_.ntips);
         m_.tips(s.x.data(), tips.data());

@@ -115,6 +115,10 @@ TEST_P(GeneratedDerivatives, Kinematics) {
 
         Vec pts(2 * (m.nlinks + 1)), t = tips(s.x);
         m.link_points(s.x.data(), pts.data());
+        auto points = [&](const Vec& x) { Vec q(2 * (m.nlinks + 1)); m.link_points(x.data(), q.data()); return q; };
+        Vec Jp(2 * (m.nlinks + 1) * nx);
+        m.link_points_jac(s.x.data(), Jp.data());
+        EXPECT_LT(relative_error(Jp, fd_jacobian(points, s.x, 2 * (m.nlinks + 1), 1e-6)), kFirst);
         EXPECT_EQ(pts[0], s.x[m.nlinks]);
         EXPECT_EQ(pts[1], s.x[m.nlinks + 1]);
         for (int k = 0; k < nt; ++k) {

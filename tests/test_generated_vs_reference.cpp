@@ -42,6 +42,11 @@ Reference reference_inputs(const climb_model& m, const Sample& s) {
     r.params.sh = block(m.p_sh, m.ntips + 1);
     r.params.su = block(m.p_su, m.nu);
     r.params.sigma = s.p[m.p_sigma];
+    r.params.floor = s.p[m.p_floor];
+    r.params.floor_y = s.p[m.p_floor_y];
+    r.params.wall_xmin = s.p[m.p_wall_xmin];
+    r.params.wall_xmax = s.p[m.p_wall_xmax];
+    r.params.eps = CLIMB_BOUNDARY_EPS;
     for (int j = 0; j < s.n_holds; ++j) {
         const double* h = &s.holds[CLIMB_HOLD_STRIDE * j];
         r.holds.push_back({h[0], h[1], h[2], static_cast<unsigned>(h[3])});
@@ -85,6 +90,16 @@ TEST_P(GeneratedVsReference, ValuesAndDerivativesAgree) {
                 m->tips_jac(s.x.data(), J.data());
                 EXPECT_LT(relative_error(tips, as_vec(tips_ref)), kTol);
                 EXPECT_LT(relative_error(J, as_vec(J_ref)), kTol);
+
+                Eigen::VectorXd pts_ref;
+                Eigen::MatrixXd Jp_ref;
+                ref.link_points(x, pts_ref);
+                ref.link_points_jacobian(x, Jp_ref);
+                Vec pts(2 * (m->nlinks + 1)), Jp(2 * (m->nlinks + 1) * nx);
+                m->link_points(s.x.data(), pts.data());
+                m->link_points_jac(s.x.data(), Jp.data());
+                EXPECT_LT(relative_error(pts, as_vec(pts_ref)), kTol);
+                EXPECT_LT(relative_error(Jp, as_vec(Jp_ref)), kTol);
 
                 Eigen::VectorXd g_ref;
                 Eigen::MatrixXd H_ref, Ht_ref;

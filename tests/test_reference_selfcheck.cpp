@@ -110,6 +110,18 @@ Case random_case(const Model& m, const VectorXd& x0, Rng& rng) {
   c.p.smf = pos(T);
   c.p.su = pos(nx);
   c.p.sigma = 100;
+  // The boundary: through the body (points below the floor, beyond the edges) or,
+  // half the time, within a few eps of one joint point (the curved part of h).
+  VectorXd pts;
+  m.link_points(c.x, pts);
+  auto near_point = [&](int coord) {
+    const int i = std::uniform_int_distribution<int>(0, n)(rng.gen);
+    return pts[2 * i + coord] + rng.uni(-3, 3) * c.p.eps;
+  };
+  c.p.floor = rng.uni(1, 100);
+  c.p.floor_y = rng.uni(0, 1) < 0.5 ? near_point(1) : rng.uni(-0.1, 0.5);
+  c.p.wall_xmin = rng.uni(0, 1) < 0.5 ? near_point(0) : rng.uni(-0.5, 0.0);
+  c.p.wall_xmax = rng.uni(0, 1) < 0.5 ? near_point(0) : rng.uni(0.0, 0.5);
   return c;
 }
 
@@ -127,12 +139,16 @@ void check_derivatives(const Model& m, const VectorXd& x0, unsigned seed, int sa
     const Params& p = c.p;
     const auto& holds = c.holds;
 
-    // Kinematics: J vs FD of tips, tip Hessians vs FD of J.
+    // Kinematics: J vs FD of tips, tip Hessians vs FD of J, joint-point Jacobian vs FD.
     MatrixXd J;
     m.tips_jacobian(c.x, J);
     const MatrixXd Jfd = fd_jac([&](const VectorXd& x) { VectorXd t; m.tips(x, t); return t; },
                                 c.x, 1e-6);
     worst_kin = std::max(worst_kin, rel_err(J, Jfd));
+    MatrixXd Jp;
+    m.link_points_jacobian(c.x, Jp);
+    worst_kin = std::max(worst_kin, rel_err(Jp, fd_jac([&](const VectorXd& x) { VectorXd q; m.link_points(x, q); return q; },
+                                                       c.x, 1e-6)));
     std::vector<MatrixXd> H;
     m.tip_hessians(c.x, H);
     ASSERT_EQ(static_cast<int>(H.size()), 2 * m.ntips());
@@ -204,12 +220,25 @@ void check_tipspace(const Model& m, const VectorXd& x0, unsigned seed, int sampl
     EXPECT_EQ((g - gts).lpNorm<Eigen::Infinity>(), 0.0);
     EXPECT_GT(min_eig(Hts), -1e-10 * std::max(1.0, Hts.lpNorm<Eigen::Infinity>()));
 
-    // Built independently from the public pieces: sum_k Sm_k J_k' PSD(H_Wk) J_k.
-    MatrixXd J;
-    VectorXd tips;
+    // Built independently from the public pieces: sum_k Sm_k J_k' PSD(H_Wk) J_k,
+    // plus floor max(h'', 0) r' r for every boundary term of every joint point.
+    MatrixXd J, Jp;
+    VectorXd tips, pts;
     m.tips_jacobian(c.x, J);
     m.tips(c.x, tips);
-    MatrixXd Hxx = MatrixXd::Zero(nx, nx), Hxx_f = MatrixXd::Zero(nx, nx);
+    m.link_points(c.x, pts);
+    m.link_points_jacobian(c.x, Jp);
+    MatrixXd Hb = MatrixXd::Zero(nx, nx);
+    for (int i = 0; i < pts.size(); i += 2) {
+      const double d[3] = {pts[i + 1] - c.p.floor_y, pts[i] - c.p.wall_xmin, c.p.wall_xmax - pts[i]};
+      const int row[3] = {i + 1, i, i};
+      for (int t = 0; t < 3; ++t) {
+        double h2;
+        Model::boundary_h(d[t], c.p.eps, nullptr, &h2);
+        Hb += c.p.floor * std::max(h2, 0.0) * Jp.row(row[t]).transpose() * Jp.row(row[t]);
+      }
+    }
+    MatrixXd Hxx = Hb, Hxx_f = Hb;
     for (int k = 0; k < T; ++k) {
       Eigen::Vector2d gw;
       Eigen::Matrix2d hw;
@@ -253,6 +282,7 @@ void check_tipspace_equals_exact_on_holds(const Model& m, const VectorXd& x0, un
     for (int k = 0; k < m.ntips(); ++k)
       c.holds.push_back({tips[2 * k], tips[2 * k + 1], rng.uni(0.3, 0.95), 1u << k});
     c.p.qh.setZero();
+    c.p.floor = 0.0;  // h' != 0 on a boundary term gives the exact Hessian a second-order part
     VectorXd g, gts;
     MatrixXd H, Hts;
     m.stage_cost(c.x, c.u, c.p, c.holds, &g, &H);
@@ -472,4 +502,36 @@ TEST(ReferenceModel, NoEigenHeapAllocationWithPresizedOutputs) {
   Eigen::internal::set_is_malloc_allowed(true);
   SUCCEED();
 #endif
+}
+
+// h(d) = ((d - sqrt(d^2 + eps^2)) / 2)^2 at and away from the boundary, by hand.
+TEST(ReferenceBoundary, KnownValues) {
+  const double eps = 1e-3;
+  double h1, h2;
+  EXPECT_NEAR(Model::boundary_h(0.0, eps, &h1, &h2), eps * eps / 4, 1e-20);
+  EXPECT_NEAR(h1, -eps / 2, 1e-15);
+  EXPECT_NEAR(h2, 1.0, 1e-12);
+  // Far below: d^2, 2d, 2 (to eps^2 / d^2).
+  EXPECT_NEAR(Model::boundary_h(-0.1, eps, &h1, &h2), 0.01, 1e-6);
+  EXPECT_NEAR(h1, -0.2, 1e-5);
+  EXPECT_NEAR(h2, 2.0, 1e-4);
+  // Far above: eps^4 / (16 d^2) and -eps^4 / (8 d^3) (to O(eps^2 / d^2) and the
+  // cancellation in d - sqrt(d^2 + eps^2)), nothing to speak of.
+  const double far = std::pow(eps, 4) / (16 * 0.01);
+  EXPECT_NEAR(Model::boundary_h(0.1, eps, &h1, &h2), far, 1e-4 * far);
+  EXPECT_NEAR(h1, -far * 2 / 0.1, 1e-3 * far * 2 / 0.1);
+  EXPECT_GT(h2, 0.0);
+  // Its own derivatives, by central differences, across the boundary.
+  for (double d = -5 * eps; d <= 5 * eps; d += eps / 4) {
+    const double step = 1e-7;
+    Model::boundary_h(d, eps, &h1, &h2);
+    const double fd1 = (Model::boundary_h(d + step, eps, nullptr, nullptr) -
+                        Model::boundary_h(d - step, eps, nullptr, nullptr)) / (2 * step);
+    double g_p, g_m;
+    Model::boundary_h(d + step, eps, &g_p, nullptr);
+    Model::boundary_h(d - step, eps, &g_m, nullptr);
+    EXPECT_NEAR(h1, fd1, 1e-9) << d;
+    EXPECT_NEAR(h2, (g_p - g_m) / (2 * step), 1e-6) << d;
+    EXPECT_GT(h2, 0.0) << d;
+  }
 }

@@ -36,6 +36,11 @@ struct Scene {
         for (int i = 0; i < m->nx; ++i) lambda.push_back(d(rng));
         p.assign(m->np, 1.0);
         p[m->p_sigma] = 100;
+        // The closed loop's boundary on the grid wall: floor y = 0, edges at +-0.8 m.
+        p[m->p_floor] = 1e4;
+        p[m->p_floor_y] = 0.0;
+        p[m->p_wall_xmin] = -0.8;
+        p[m->p_wall_xmax] = 0.8;
         const int columns = 5;
         for (int j = 0; j < n; ++j) {
             const double hx = -0.6 + 0.3 * (j % columns), hy = 0.3 * (j / columns) * 15.0 / std::max(15, n / columns);
@@ -43,7 +48,8 @@ struct Scene {
             ref_holds.push_back({hx, hy, 0.8, 15u});
         }
         auto block = [&](int off, int len) { return Eigen::Map<const Eigen::VectorXd>(p.data() + off, len).eval(); };
-        params = {block(m->p_qh, 5), block(m->p_sm, 4), block(m->p_smf, 4), block(m->p_sh, 5), block(m->p_su, m->nu), 100.0};
+        params = {block(m->p_qh, 5), block(m->p_sm, 4), block(m->p_smf, 4), block(m->p_sh, 5), block(m->p_su, m->nu), 100.0,
+                  1e4, 0.0, -0.8, 0.8, CLIMB_BOUNDARY_EPS};
         ex = Eigen::Map<const Eigen::VectorXd>(x.data(), m->nx);
         eu = Eigen::Map<const Eigen::VectorXd>(u.data(), m->nu);
         elambda = Eigen::Map<const Eigen::VectorXd>(lambda.data(), m->nx);

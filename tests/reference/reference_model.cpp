@@ -88,6 +88,13 @@ Model::Model(Tree tree) : tree_(std::move(tree)) {
     std::reverse(chain_[k].begin(), chain_[k].end());
     max_depth_ = std::max(max_depth_, static_cast<int>(chain_[k].size()));
   }
+  link_chain_.resize(n);
+  Sl_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j >= 0; j = tree_.parent[j]) link_chain_[i].push_back(j);
+    std::reverse(link_chain_[i].begin(), link_chain_[i].end());
+    Sl_[i].resize(2, link_chain_[i].size());
+  }
 
   abs_.resize(n);
   e_.resize(2, n);
@@ -114,6 +121,38 @@ void Model::kinematics(const Eigen::VectorXd& x) const {
     Eigen::Matrix2Xd& S = S_[k];
     S.col(d - 1) = e_.col(ch[d - 1]);
     for (int a = d - 2; a >= 0; --a) S.col(a) = S.col(a + 1) + e_.col(ch[a]);
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::vector<int>& ch = link_chain_[i];
+    const int d = static_cast<int>(ch.size());
+    Eigen::Matrix2Xd& S = Sl_[i];
+    S.col(d - 1) = e_.col(ch[d - 1]);
+    for (int a = d - 2; a >= 0; --a) S.col(a) = S.col(a + 1) + e_.col(ch[a]);
+  }
+}
+
+void Model::link_points(const Eigen::VectorXd& x, Eigen::VectorXd& xy) const {
+  kinematics(x);
+  const int n = nlinks();
+  if (xy.size() != 2 * (n + 1)) xy.resize(2 * (n + 1));
+  xy.head<2>() = q0_;
+  for (int i = 0; i < n; ++i) xy.segment<2>(2 * (i + 1)) = q0_ + Sl_[i].col(0);
+}
+
+void Model::link_points_jacobian(const Eigen::VectorXd& x, Eigen::MatrixXd& J) const {
+  kinematics(x);
+  const int n = nlinks();
+  if (J.rows() != 2 * (n + 1) || J.cols() != nx()) J.resize(2 * (n + 1), nx());
+  J.setZero();
+  for (int i = -1; i < n; ++i) {
+    const int row = 2 * (i + 1);
+    if (i >= 0)
+      for (int a = 0; a < static_cast<int>(link_chain_[i].size()); ++a) {
+        J(row, link_chain_[i][a]) = -Sl_[i](1, a);  // perp(S_a)
+        J(row + 1, link_chain_[i][a]) = Sl_[i](0, a);
+      }
+    J(row, n) = 1.0;
+    J(row + 1, n + 1) = 1.0;
   }
 }
 
@@ -184,6 +223,58 @@ double Model::well(int k, double px, double py, const std::vector<Hold>& holds, 
   return W;
 }
 
+double Model::boundary_h(double d, double eps, double* h1, double* h2) {
+  const double r = std::sqrt(d * d + eps * eps);
+  const double q = 0.5 * (d - r);
+  const double dq = 0.5 * (1.0 - d / r);
+  const double ddq = -0.5 * eps * eps / (r * r * r);
+  if (h1) *h1 = 2.0 * q * dq;
+  if (h2) *h2 = 2.0 * dq * dq + 2.0 * q * ddq;
+  return q * q;
+}
+
+// B(x) on every joint point (the waist, i = -1, and each link's far end), added
+// into value, the x part of grad and the x-x block of hess. A point's coordinate c
+// moves with dc/dphi_ca = perp(S_a)_c and dc/dq0_c = 1, d2c/dphi_ca dphi_cb =
+// -S_max(a,b),c along the link's chain.
+double Model::add_boundary(const Params& p, Eigen::VectorXd* grad, Eigen::MatrixXd* hess,
+                           HessKind kind) const {
+  if (p.floor == 0.0) return 0.0;
+  const int n = nlinks();
+  static const std::vector<int> none;
+  double value = 0.0;
+  for (int i = -1; i < n; ++i) {
+    const std::vector<int>& ch = i < 0 ? none : link_chain_[i];
+    const int d = static_cast<int>(ch.size());
+    const Eigen::Vector2d c = i < 0 ? Eigen::Vector2d(q0_) : Eigen::Vector2d(q0_ + Sl_[i].col(0));
+    struct Term {
+      int coord;
+      double sign, bound;
+    };
+    const Term terms[3] = {{1, 1.0, p.floor_y}, {0, 1.0, p.wall_xmin}, {0, -1.0, p.wall_xmax}};
+    for (const Term& t : terms) {
+      double h1 = 0.0, h2 = 0.0;
+      value += p.floor * boundary_h(t.sign * (c[t.coord] - t.bound), p.eps, &h1, &h2);
+      if (!grad && !hess) continue;
+      // The coordinate's Jacobian row on its nonzero columns: the chain, then q0_c.
+      auto row = [&](int a) { return a == d ? 1.0 : (t.coord == 0 ? -Sl_[i](1, a) : Sl_[i](0, a)); };
+      auto col = [&](int a) { return a == d ? n + t.coord : ch[a]; };
+      const double g1 = p.floor * t.sign * h1;
+      if (grad)
+        for (int a = 0; a <= d; ++a) (*grad)[col(a)] += g1 * row(a);
+      if (hess) {
+        const double c2 = p.floor * (kind == HessKind::TipSpace ? std::max(h2, 0.0) : h2);
+        for (int a = 0; a <= d; ++a)
+          for (int b = 0; b <= d; ++b) (*hess)(col(a), col(b)) += c2 * row(a) * row(b);
+        if (kind == HessKind::Exact)
+          for (int a = 0; a < d; ++a)
+            for (int b = 0; b < d; ++b) (*hess)(ch[a], ch[b]) -= g1 * Sl_[i](t.coord, std::max(a, b));
+      }
+    }
+  }
+  return value;
+}
+
 // sum_k w_k W_k(p_k(x)) with its x-gradient and x-x Hessian added into
 // entries 0..nx-1 of grad/hess. Needs kinematics(x) first.
 double Model::add_wells(const Eigen::VectorXd& w, const std::vector<Hold>& holds, double sigma,
@@ -240,6 +331,7 @@ double Model::stage(const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Pa
   if (hess) zero_matrix(*hess, nz);
 
   double L = add_wells(p.sm, holds, p.sigma, grad, hess, kind);
+  L += add_boundary(p, grad, hess, kind);
 
   // Speed reward -c_k v_k,y, c_k = Sh_k Qh_k, v_k,y = sum_a S_a.x u_{c_a} + u_{q0y}
   // (row y of the Jacobian is perp(S_a).y = S_a.x, and 1 for q0y). With
@@ -308,7 +400,7 @@ double Model::terminal(const Eigen::VectorXd& x, const Params& p, const std::vec
   kinematics(x);
   if (grad) zero_vector(*grad, nx());
   if (hess) zero_matrix(*hess, nx());
-  return add_wells(p.smf, holds, p.sigma, grad, hess, kind);
+  return add_wells(p.smf, holds, p.sigma, grad, hess, kind) + add_boundary(p, grad, hess, kind);
 }
 
 double Model::stage_cost(const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Params& p,

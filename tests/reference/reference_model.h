@@ -44,9 +44,13 @@ struct Hold {
 };
 
 // Sizes: qh, sh: ntips+1 (last entry = waist); sm, smf: ntips; su: nu.
+// floor .. eps: the boundary penalty (see Model::boundary); floor = 0 turns it off.
 struct Params {
   Eigen::VectorXd qh, sm, smf, sh, su;
   double sigma;
+  double floor = 0.0;                         // weight S_floor
+  double floor_y = 0.0, wall_xmin = -1e6, wall_xmax = 1e6;  // m
+  double eps = 1e-3;                          // m, smoothing length of h
 };
 
 // All evaluation functions are const but use per-instance scratch buffers
@@ -79,22 +83,35 @@ class Model {
   static double well(int k, double px, double py, const std::vector<Hold>& holds,
                      double sigma, Eigen::Vector2d* g, Eigen::Matrix2d* H);
 
+  // Joint points: c_0 = the waist, c_{i+1} = the far end of link i; xy gets
+  // 2 (nlinks+1) entries, J is 2 (nlinks+1) x nx.
+  void link_points(const Eigen::VectorXd& x, Eigen::VectorXd& xy) const;
+  void link_points_jacobian(const Eigen::VectorXd& x, Eigen::MatrixXd& J) const;
+
+  // The boundary penalty on every joint point c_i:
+  //   B(x) = floor sum_i [h(c_i,y - floor_y) + h(c_i,x - wall_xmin) + h(wall_xmax - c_i,x)],
+  //   h(d) = q(d)^2,  q(d) = (d - sqrt(d^2 + eps^2)) / 2   (a smooth min(0, d)),
+  // so h' = 2 q q', h'' = 2 q'^2 + 2 q q'' with q' = (1 - d/r) / 2, q'' = -eps^2 / (2 r^3),
+  // r = sqrt(d^2 + eps^2).
+  static double boundary_h(double d, double eps, double* h1, double* h2);
+
   // L(x, u) = sum_k Sm_k W_k(p_k) + sum_k Sh_k Qh_k (-v_k,y)
-  //           + Sh_w Qh_w (-u_{nx-1}) + sum_i Su_i u_i^2.
+  //           + Sh_w Qh_w (-u_{nx-1}) + sum_i Su_i u_i^2 + B(x).
   // grad w.r.t. z = [x; u] (nx+nu); hess = the exact (nx+nu)^2 Hessian.
   double stage_cost(const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Params& p,
                     const std::vector<Hold>& holds, Eigen::VectorXd* grad,
                     Eigen::MatrixXd* hess) const;
   // Same value and gradient; hess = sum_k Sm_k J_k' PSD(H_Wk) J_k in the x-x
-  // block plus diag(2 Su) in the u-u block, nothing else.
+  // block plus diag(2 Su) in the u-u block, plus B's terms floor max(h'', 0) r' r
+  // (r the point coordinate's row of the joint-point Jacobian), nothing else.
   double stage_cost_tipspace(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                              const Params& p, const std::vector<Hold>& holds,
                              Eigen::VectorXd* grad, Eigen::MatrixXd* hess) const;
 
-  // Phi(x) = sum_k Smf_k W_k(p_k); grad and exact Hessian w.r.t. x.
+  // Phi(x) = sum_k Smf_k W_k(p_k) + B(x); grad and exact Hessian w.r.t. x.
   double terminal_cost(const Eigen::VectorXd& x, const Params& p, const std::vector<Hold>& holds,
                        Eigen::VectorXd* grad, Eigen::MatrixXd* hess) const;
-  // Same value and gradient; hess = sum_k Smf_k J_k' PSD(H_Wk) J_k.
+  // Same value and gradient; hess = sum_k Smf_k J_k' PSD(H_Wk) J_k + B's r' r terms.
   double terminal_cost_tipspace(const Eigen::VectorXd& x, const Params& p,
                                 const std::vector<Hold>& holds, Eigen::VectorXd* grad,
                                 Eigen::MatrixXd* hess) const;
@@ -115,17 +132,21 @@ class Model {
   // Well terms weighted by w[k], added into value/grad/hess (x part, nx block).
   double add_wells(const Eigen::VectorXd& w, const std::vector<Hold>& holds, double sigma,
                    Eigen::VectorXd* grad, Eigen::MatrixXd* hess, HessKind kind) const;
-  void kinematics(const Eigen::VectorXd& x) const;  // fills S_ and q0_
+  // B(x) added into value/grad/hess (x part). Needs kinematics(x) first.
+  double add_boundary(const Params& p, Eigen::VectorXd* grad, Eigen::MatrixXd* hess, HessKind kind) const;
+  void kinematics(const Eigen::VectorXd& x) const;  // fills S_, Sl_ and q0_
 
   Tree tree_;
   std::vector<int> order_;               // links, every parent before its children
   std::vector<std::vector<int>> chain_;  // per tip: links root..tip link
+  std::vector<std::vector<int>> link_chain_;  // per link: links root..that link
   int max_depth_ = 0;
 
   // Scratch, valid after kinematics(x).
   mutable Eigen::VectorXd abs_;               // absolute angle per link
   mutable Eigen::Matrix2Xd e_;                // e_i = l_i (cos a_i, sin a_i)
   mutable std::vector<Eigen::Matrix2Xd> S_;  // per tip: column a = S_a
+  mutable std::vector<Eigen::Matrix2Xd> Sl_; // per link: column a = S_a along link_chain_
   mutable Eigen::Vector2d q0_;
   mutable Eigen::Matrix2Xd Jk_, HJ_, E_;      // per-tip Jacobian columns, H_W*J, E_a
   mutable Eigen::VectorXd gz_;                // gradient scratch for hamiltonian_grad
