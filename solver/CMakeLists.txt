@@ -8,6 +8,7 @@ add_library(climb_solver STATIC
   registry.cpp
   cgmres_optimizer.cpp
   ipopt_optimizer.cpp
+  boundary.cpp
   closed_loop.cpp
   metrics.cpp
   nlopt_optimizer.cpp)

@@ -238,8 +238,10 @@ private:
 
 // The nominal pose moved, in the least-squares sense, so that every tip sits on
 // its start hold (spec section 2): Gauss-Newton on |tips(x) - holds|^2 with a
-// small pull towards the nominal pose, which keeps the redundant joints put.
-std::vector<double> start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start) {
+// small pull towards the nominal pose, which keeps the redundant joints put; then,
+// with lift > 0, out of the floor and the edges (lift_into_bounds).
+std::vector<double> start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start,
+                               const WallBounds& bounds, double lift) {
     const int nt = m.ntips, nq = m.nq;
     std::vector<double> x(m.x_nominal, m.x_nominal + m.nx), tips(2 * nt), J(2 * nt * m.nx);
     const Eigen::Map<const Eigen::VectorXd> nominal(m.x_nominal, nq);
@@ -262,6 +264,11 @@ std::vector<double> start_pose(const climb_model& m, const std::vector<WallHold>
         for (int i = 0; i < nq; ++i) x[i] = std::clamp(x[i], m.x_lower[i], m.x_upper[i]);
         if (step.lpNorm<Eigen::Infinity>() < 1e-12) break;
     }
+    if (lift > 0) {
+        std::vector<double> targets;
+        for (int k = 0; k < nt; ++k) targets.insert(targets.end(), {wall[start[k]].x, wall[start[k]].y});
+        lift_into_bounds(m, bounds, targets.data(), pull, lift, x);
+    }
     return x;
 }
 
@@ -279,6 +286,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     ocp.u_lower.assign(nu, -o.u_bound);
     ocp.u_upper.assign(nu, o.u_bound);
     ocp.p[m.p_sigma] = o.sigma;
+    set_boundary_parameters(m, o.bounds, o.floor_weight, ocp.p);
     if (m.p_vref >= 0) ocp.p[m.p_vref] = o.v_ref;
     for (int k = 0; k < nt; ++k) {
         ocp.p[m.p_sm + k] = o.Sm;
@@ -303,7 +311,11 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     }
     if (!start.empty() && static_cast<int>(start.size()) != nt)
         throw std::invalid_argument("climb: start_holds needs one hold per limb");
-    std::vector<double> x = start.empty() ? std::vector<double>(m.x_nominal, m.x_nominal + nx) : start_pose(m, wall, start);
+    // The fit's floor weight, relative to the tips' unit weight: a joint in the floor
+    // outweighs a tip off its hold by far. No floor weight, no lift (as before it).
+    const double lift = o.floor_weight > 0 ? 1e4 : 0.0;
+    std::vector<double> x = start.empty() ? std::vector<double>(m.x_nominal, m.x_nominal + nx)
+                                          : start_pose(m, wall, start, o.bounds, lift);
     if (o.start_perturbation > 0) {
         std::mt19937_64 rng(o.seed);
         std::uniform_real_distribution<double> d(-o.start_perturbation, o.start_perturbation);
@@ -348,6 +360,17 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
 
     ClimbResult r;
     r.solver_version = solver->version();
+    // The plant check: every joint point inside the floor and the edges, to floor_tolerance.
+    std::vector<double> joint_points(2 * (m.nlinks + 1));
+    auto check_boundary = [&](const double* state, double time) {
+        const double depth = boundary_depth(m, state, o.bounds, joint_points.data());
+        r.floor_depth = std::max(r.floor_depth, depth);
+        if (depth > o.floor_tolerance && r.floor_violation_time < 0) {
+            r.floor_violation_time = time;
+            r.floor_status = "floor_violated";
+        }
+    };
+    check_boundary(x.data(), 0.0);
     std::vector<ClimbSample> samples;
     std::vector<double> plan, u(nu);
     int plan_age = 0;
@@ -374,6 +397,10 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         if (!failed) {
             plan = solver->inputs();
             plan_age = 0;
+            const std::vector<double>& predicted = solver->states();
+            for (std::size_t i = 0; i + nx <= predicted.size(); i += nx)
+                r.predicted_floor_depth = std::max(r.predicted_floor_depth,
+                                                   boundary_depth(m, &predicted[i], o.bounds, joint_points.data()));
         } else {
             // Keep the previous plan, shifted by the updates since it was made.
             ++r.solver_failures;
@@ -397,6 +424,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
             break;
         }
         std::copy(plant.state(), plant.state() + nx, x_next.begin());
+        check_boundary(x_next.data(), t + o.dt_ctrl);
         m.tips(x_next.data(), tips_next.data());
         // Qh_k = integral of (v_ref - v_k,y): exactly v_ref dt - (rise of tip k) per update.
         for (int k = 0; k < nt; ++k) qh[k] += o.v_ref * o.dt_ctrl - (tips_next[2 * k + 1] - tips[2 * k + 1]);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/boundary.h"
 #include "solver/metrics.h"
 #include "solver/optimizer.h"
 
@@ -61,6 +62,15 @@ struct ClimbOptions {
     std::vector<int> start_holds;
     bool start_on_holds = true;
     double start_perturbation = 0.0;  // rad, added to every joint angle of the start pose
+    // The floor and the wall's side edges: no joint point (the waist, every link's
+    // end) below floor_y or outside [x_min, x_max]. The OCP sees them as a penalty of
+    // weight floor_weight in the cost (climbmpc/model.h; 0: off, and the start pose
+    // is not lifted either); the plant is checked after every step, and a point more
+    // than floor_tolerance out is a violation (ClimbResult::floor_status). Default:
+    // the floor y = 0 and no side edges (the cli passes the wall's width).
+    WallBounds bounds;
+    double floor_weight = 3e4;
+    double floor_tolerance = 0.005;  // m
     unsigned seed = 0;                // for the perturbation
     bool record_trace = false;
 };
@@ -89,6 +99,15 @@ struct ClimbResult {
     double final_cost = 0.0;            // the cost J of the last update's plan
     std::string status;                 // "climbed", "time_limit", or the first failure
     std::string solver_version;         // Optimizer::version() of the closed loop's optimiser
+    // The plant check (ClimbOptions::bounds): the deepest any joint point of the plant
+    // went below the floor or beyond an edge over the run (m, 0: never out), and when
+    // one first went further out than floor_tolerance (s, -1: never). A violation
+    // does not end the run (the plant has no contact model: the check records it, and
+    // the climb's metrics stay what they are); floor_status is then "floor_violated".
+    double floor_depth = 0.0;
+    double floor_violation_time = -1.0;
+    double predicted_floor_depth = 0.0;  // the same depth over every update's plan (its states)
+    std::string floor_status = "ok";    // "ok" or "floor_violated"
     std::vector<ClimbTraceRow> trace;
 };
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "solver/boundary.h"
+
 namespace climb::solver {
 
 Ocp reference_ocp(const climb_model& model) {
@@ -9,6 +11,7 @@ Ocp reference_ocp(const climb_model& model) {
     ocp.model = &model;
     ocp.p.assign(model.np, 0.0);
     ocp.p[model.p_sigma] = 100.0;
+    set_boundary_parameters(model, WallBounds{}, 0.0, ocp.p);  // the floor y = 0, no edges, weight 0: off
     ocp.u_lower.assign(model.nu, -2.0);
     ocp.u_upper.assign(model.nu, 2.0);
     ocp.x_lower.assign(model.x_lower, model.x_lower + model.nx);

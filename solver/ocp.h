@@ -36,7 +36,8 @@ struct Ocp {
 };
 
 // An OCP for `model` with the spec's reference settings: |u_i| <= 2, the robot
-// file's joint limits, N = 20 over T = 1 s, parameters zero but sigma = 100.
+// file's joint limits, N = 20 over T = 1 s, parameters zero but sigma = 100 (and
+// the boundary penalty's bounds: floor y = 0, no side edges; its weight is 0, off).
 Ocp reference_ocp(const climb_model& model);
 
 enum class SolveStatus {
