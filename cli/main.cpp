@@ -88,6 +88,12 @@ void print_summary(const RunRecord& r) {
     }
     std::printf("support: min %d, at least 3 limbs %.1f%% of the time; downward regrasps %d\n", m.support_min,
                 100 * m.share_support_ge3, m.downward_regrasps);
+    if (r.result.floor_violation_time >= 0)
+        std::printf("floor_violated: a joint below the floor or beyond an edge from %.2f s, %.1f mm at worst (plans: %.1f mm)\n",
+                    r.result.floor_violation_time, 1e3 * r.result.floor_depth, 1e3 * r.result.predicted_floor_depth);
+    else
+        std::printf("floor and edges kept: %.1f mm out at worst (plans: %.1f mm)\n", 1e3 * r.result.floor_depth,
+                    1e3 * r.result.predicted_floor_depth);
     std::printf("solve time: median %.3f ms, p95 %.3f ms, max %.3f ms (real-time factor %.1f); %d updates, %d failed%s%s\n",
                 t.median, t.p95, t.max, t.realtime_factor, r.result.updates, r.result.solver_failures,
                 r.first_failure.empty() ? "" : ", first: ", r.first_failure.c_str());

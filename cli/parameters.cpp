@@ -102,6 +102,14 @@ const std::vector<Parameter>& table() {
         real_param("t_grasp_min", "s", "shortest holding interval that counts as a grasp", F(o.climb.metrics.t_grasp_min), 0.0, false),
         real_param("plant_tau", "s", "actuator lag of the plant, unknown to the controller (0: none)", F(o.climb.plant_tau), 0.0, false),
         real_param("start_perturbation", "rad", "uniform noise on the start pose's joint angles, drawn from the seed", F(o.climb.start_perturbation), 0.0, false),
+        real_param("floor_weight", "", "weight of the floor and wall-edge penalty on every joint (0: none)", F(o.climb.floor_weight), 0.0, false),
+        {{"edges", "", "the wall's side edges bound the body: wall (x in [-width/2, width/2], default) or none (the floor only)"},
+         [](const RunOptions& o) { return std::string(o.wall_edges ? "wall" : "none"); },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             if (v == "wall") o.wall_edges = true;
+             else if (v == "none") o.wall_edges = false;
+             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not wall or none");
+         }},
         {{"hessian", "", "rti/sqp QP Hessian: tip_space (default) or exact"},
          [](const RunOptions& o) { return std::string(hessian_name(o.climb.hessian)); },
          [](RunOptions& o, const std::string& n, const std::string& v) {

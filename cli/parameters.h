@@ -28,6 +28,9 @@ bool is_parameter(const std::string& name);
 struct RunOptions {
     climb::solver::ClimbOptions climb;
     climb::solver::OptimizerOptions solver;
+    // The wall's side edges are bounds of the body, beside the floor (run_climb sets
+    // ClimbOptions::bounds from the wall's width); false: the floor only.
+    bool wall_edges = true;
 };
 RunOptions make_run_options(const std::string& solver, double wall_goal_height, const double* wall_sigma,
                             const std::map<std::string, std::string>& values);

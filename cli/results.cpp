@@ -84,7 +84,8 @@ std::vector<std::string> runs_columns() {
     for (const ParameterInfo& p : parameters()) c.push_back(p.name);
     for (const char* name : {"seed", "repeat", "climbed", "climb_time_s", "best_height_m", "n_grasps", "limbs",
                              "hold_sequences", "support_min", "support_ge2_frac", "support_ge3_frac", "downward_regrasps",
-                             "max_limbs_in_flight", "updates", "solver_failures", "first_failure", "iterations_mean",
+                             "max_limbs_in_flight", "floor_depth_m", "floor_plan_depth_m", "floor_violation_s", "updates",
+                             "solver_failures", "first_failure", "iterations_mean",
                              "final_cost", "solve_ms_mean", "solve_ms_median", "solve_ms_p95", "solve_ms_max", "rt_factor",
                              "run_s", "status", "error"})
         c.push_back(name);
@@ -119,7 +120,9 @@ std::vector<std::string> runs_row(const RunRecord& r) {
         m.climbed ? time_num(m.climb_time) : "", ran ? num(m.best_height) : "", ran ? std::to_string(m.grasps.size()) : "",
         limbs, sequences, ran ? std::to_string(m.support_min) : "", ran ? num(m.share_support_ge2) : "",
         ran ? num(m.share_support_ge3) : "", ran ? std::to_string(m.downward_regrasps) : "",
-        ran ? std::to_string(m.max_limbs_in_flight) : "", std::to_string(r.result.updates),
+        ran ? std::to_string(m.max_limbs_in_flight) : "", ran ? num(r.result.floor_depth) : "",
+        ran ? num(r.result.predicted_floor_depth) : "",
+        r.result.floor_violation_time >= 0 ? time_num(r.result.floor_violation_time) : "", std::to_string(r.result.updates),
         std::to_string(r.result.solver_failures), r.first_failure, ran ? num(r.result.mean_iterations) : "",
         ran ? num(r.result.final_cost) : "", num(t.mean), num(t.median), num(t.p95), num(t.max), num(t.realtime_factor),
         num(r.run_seconds), r.status, error ? one_line(r.error) : ""};

@@ -1,6 +1,7 @@
 #include "cli/run_climb.h"
 
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <stdexcept>
 
@@ -58,6 +59,9 @@ RunRecord run_climb(const RunSpec& spec) {
         o.climb.seed = spec.seed;
         o.climb.record_trace = spec.trace;
         o.climb.start_holds = start_holds(wall, *m);
+        // The wall's extent (walls/README.md: x in [-width/2, width/2], the floor y = 0).
+        const double edge = o.wall_edges ? wall.width / 2 : HUGE_VAL;
+        o.climb.bounds = {0.0, -edge, edge};
         rec.result = climb::solver::climb(*m, solver_wall(wall), o.climb);
         rec.solver_version = rec.result.solver_version;
         const std::string& s = rec.result.status;
