@@ -98,6 +98,11 @@ TEST_F(QhPredicted, TableLayout) {
     EXPECT_EQ(qp->p_sh, fr->p_sh);
     EXPECT_EQ(qp->p_su, fr->p_su);
     EXPECT_EQ(qp->p_sigma, fr->p_sigma);
+    EXPECT_EQ(qp->p_floor, fr->p_floor);
+    EXPECT_EQ(qp->p_floor_y, fr->p_floor_y);
+    EXPECT_EQ(qp->p_wall_xmin, fr->p_wall_xmin);
+    EXPECT_EQ(qp->p_wall_xmax, fr->p_wall_xmax);
+    EXPECT_EQ(fr->p_wall_xmax, fr->np - 1);
     for (int i = 0; i < nq; ++i) {
         EXPECT_EQ(qp->x_nominal[i], fr->x_nominal[i]);
         EXPECT_EQ(qp->x_lower[i], fr->x_lower[i]);
