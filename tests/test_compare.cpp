@@ -3,6 +3,8 @@
 // the built `climb` binary (a quick sweep); the degradations edit its CSV files.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <map>
 #include <sstream>
 
 #include "reports/compare.h"
@@ -68,7 +70,19 @@ TEST(Compare, DegradedCopyFlagsExactlyTheDegradedRows) {
     const std::string dir = small_sweep();
     const std::string cand = copy_folder(dir, "degraded");
     const std::vector<std::string> ids = run_ids(dir);
-    const std::string no_climb = ids[0], slower = ids[1], new_hold = ids[2];
+    const std::string no_climb = ids[0], slower = ids[1];
+    // The changed hold goes to the next run whose first limb grasps at least three holds.
+    const Rows grasps = climb::reports::read_csv_rows(dir + "/grasps.csv");
+    const auto column = [&](const char* name) {
+        return std::find(grasps[0].begin(), grasps[0].end(), name) - grasps[0].begin();
+    };
+    std::map<std::string, int> first_limb_grasps;
+    for (std::size_t r = 1; r < grasps.size(); ++r)
+        if (grasps[r][column("limb")] == "0") ++first_limb_grasps[grasps[r][column("run_id")]];
+    std::string new_hold;
+    for (std::size_t i = 2; i < ids.size() && new_hold.empty(); ++i)
+        if (first_limb_grasps[ids[i]] >= 3) new_hold = ids[i];
+    ASSERT_FALSE(new_hold.empty());
     edit_csv(cand + "/runs.csv", [&](std::vector<std::string>& row, const std::map<std::string, std::size_t>& c) {
         const std::string& id = row[c.at("run_id")];
         if (id == no_climb) {
