@@ -103,7 +103,7 @@ const std::vector<Parameter>& table() {
         real_param("plant_tau", "s", "actuator lag of the plant, unknown to the controller (0: none)", F(o.climb.plant_tau), 0.0, false),
         real_param("start_perturbation", "rad", "uniform noise on the start pose's joint angles, drawn from the seed", F(o.climb.start_perturbation), 0.0, false),
         real_param("floor_weight", "", "weight of the floor and wall-edge penalty on every joint (0: none)", F(o.climb.floor_weight), 0.0, false),
-        {{"edges", "", "the wall's side edges bound the body: wall (x in [-width/2, width/2], default) or none (the floor only)"},
+        {{"edges", "", "the wall's side edges bound the body: none (the floor only, default) or wall (x in [-width/2, width/2])"},
          [](const RunOptions& o) { return std::string(o.wall_edges ? "wall" : "none"); },
          [](RunOptions& o, const std::string& n, const std::string& v) {
              if (v == "wall") o.wall_edges = true;

@@ -28,9 +28,12 @@ bool is_parameter(const std::string& name);
 struct RunOptions {
     climb::solver::ClimbOptions climb;
     climb::solver::OptimizerOptions solver;
-    // The wall's side edges are bounds of the body, beside the floor (run_climb sets
-    // ClimbOptions::bounds from the wall's width); false: the floor only.
-    bool wall_edges = true;
+    // The wall's side edges bound the body too, beside the floor (run_climb then sets
+    // ClimbOptions::bounds from the wall's width); false (the default): the floor only.
+    // Off by default: at the bundled walls' widths (the holds' own extent) random60,
+    // poisson and uniform60_seed7 are no longer climbed by any solver (README "The
+    // floor and the wall's edges").
+    bool wall_edges = false;
 };
 RunOptions make_run_options(const std::string& solver, double wall_goal_height, const double* wall_sigma,
                             const std::map<std::string, std::string>& values);

@@ -59,7 +59,8 @@ RunRecord run_climb(const RunSpec& spec) {
         o.climb.seed = spec.seed;
         o.climb.record_trace = spec.trace;
         o.climb.start_holds = start_holds(wall, *m);
-        // The wall's extent (walls/README.md: x in [-width/2, width/2], the floor y = 0).
+        // The wall's extent (walls/README.md: the floor y = 0; with edges=wall also
+        // x in [-width/2, width/2]).
         const double edge = o.wall_edges ? wall.width / 2 : HUGE_VAL;
         o.climb.bounds = {0.0, -edge, edge};
         rec.result = climb::solver::climb(*m, solver_wall(wall), o.climb);
