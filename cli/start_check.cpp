@@ -30,7 +30,8 @@ std::vector<int> wall_start_holds(const climb::walls::Wall& wall, const climb_mo
 
 std::vector<climb::walls::WallIssue> start_issues(const climb::walls::Wall& wall, const climb_model& m, double tolerance) {
     const std::vector<int> named = wall_start_holds(wall, m);
-    const climb::solver::StartPose pose = climb::solver::fit_start_pose(m, solver_wall(wall), named, true);
+    const climb::solver::StartPose pose = climb::solver::fit_start_pose(m, solver_wall(wall), named, true, climb::solver::WallBounds{},
+                                                                        climb::solver::start_lift_weight);  // as a run with the default floor
     std::vector<climb::walls::WallIssue> issues;
     for (int k = 0; k < m.ntips; ++k) {
         if (!(pose.residuals[k] > tolerance)) continue;

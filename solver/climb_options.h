@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/boundary.h"
 #include "solver/metrics.h"
 #include "solver/optimizer.h"
 
@@ -74,6 +75,15 @@ struct ClimbOptions {
     bool start_on_holds = true;
     double start_tolerance = 0.01;  // m
     double start_perturbation = 0.0;  // rad, added to every joint angle of the start pose
+    // The floor and the wall's side edges: no joint point (the waist, every link's
+    // end) below floor_y or outside [x_min, x_max]. The OCP sees them as a penalty of
+    // weight floor_weight in the cost (climbmpc/model.h; 0: off, and the start pose
+    // is not lifted either); the plant is checked after every step, and a point more
+    // than floor_tolerance out ends the run "floor_violated". Default: the floor
+    // y = 0 and no side edges (the cli passes the wall's width with edges=wall).
+    WallBounds bounds;
+    double floor_weight = 3e4;
+    double floor_tolerance = 0.005;  // m
     unsigned seed = 0;                // for the perturbation
     bool record_trace = false;
 };

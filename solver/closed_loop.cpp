@@ -30,6 +30,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     ocp.u_lower.assign(nu, -o.u_bound);
     ocp.u_upper.assign(nu, o.u_bound);
     ocp.p[m.p_sigma] = o.sigma;
+    set_boundary_parameters(m, o.bounds, o.floor_weight, ocp.p);
     if (m.p_vref >= 0) ocp.p[m.p_vref] = o.v_ref;
     for (int k = 0; k < nt; ++k) {
         ocp.p[m.p_sm + k] = o.sm(m, k);
@@ -40,7 +41,9 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     for (int i = 0; i < nu; ++i) ocp.p[m.p_su + i] = o.Su;
     for (const WallHold& h : wall) ocp.holds.insert(ocp.holds.end(), {h.x, h.y, h.s, static_cast<double>(h.mask)});
 
-    const StartPose start = fit_start_pose(m, wall, o.start_holds, o.start_on_holds);
+    // No floor weight, no lift: the start as the fit left it.
+    const double lift = o.floor_weight > 0 ? start_lift_weight : 0.0;
+    const StartPose start = fit_start_pose(m, wall, o.start_holds, o.start_on_holds, o.bounds, lift);
     std::vector<double> x = start.x;
     if (o.start_perturbation > 0) {
         std::mt19937_64 rng(o.seed);
@@ -93,6 +96,16 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     HoldingTracker holding(points, nt, mo);
     bool supported = false;  // min_support reached at some time
     double below_since = std::numeric_limits<double>::quiet_NaN();
+    // The plant check: every joint point inside the floor and the edges, to floor_tolerance.
+    std::vector<double> joint_points(2 * (m.nlinks + 1));
+    auto check_boundary = [&](const double* state, double time) {
+        const double depth = boundary_depth(m, state, o.bounds, joint_points.data());
+        r.floor_depth = std::max(r.floor_depth, depth);
+        if (depth > o.floor_tolerance && r.floor_violation_time < 0) {
+            r.floor_violation_time = time;
+        }
+    };
+    check_boundary(x.data(), 0.0);
     std::vector<ClimbSample> samples;
     std::vector<double> plan, u(nu);
     int plan_age = 0;
@@ -102,6 +115,11 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     for (int step = 0; step <= steps; ++step) {
         t = step * o.dt_ctrl;
         samples.push_back({t, tips, x[m.nlinks + 1]});
+        // A body in the floor (or through an edge) is no climb: the run ends there.
+        if (r.floor_violation_time >= 0) {
+            r.status = "floor_violated";
+            break;
+        }
         if (x[m.nlinks + 1] >= o.goal_height || step == steps) break;
         // A climb needs support: once established, a run that has fewer than
         // min_support limbs holding for longer than support_grace has fallen.
@@ -132,6 +150,10 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         if (!failed) {
             plan = solver->inputs();
             plan_age = 0;
+            const std::vector<double>& predicted = solver->states();
+            for (std::size_t i = 0; i + nx <= predicted.size(); i += nx)
+                r.predicted_floor_depth = std::max(r.predicted_floor_depth,
+                                                   boundary_depth(m, &predicted[i], o.bounds, joint_points.data()));
         } else {
             // Keep the previous plan, shifted by the updates since it was made.
             ++r.solver_failures;
@@ -155,6 +177,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
             break;
         }
         std::copy(plant.state(), plant.state() + nx, x_next.begin());
+        check_boundary(x_next.data(), t + o.dt_ctrl);
         m.tips(x_next.data(), tips_next.data());
         // Qh_k = integral of (v_ref - v_k,y): exactly v_ref dt - (rise of tip k) per update.
         for (int k = 0; k < nt; ++k) qh[k] += o.v_ref * o.dt_ctrl - (tips_next[2 * k + 1] - tips[2 * k + 1]);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "solver/climb_options.h"
+#include "solver/boundary.h"
 #include "solver/metrics.h"
 #include "solver/optimizer.h"
 #include "solver/wall_holds.h"
@@ -41,7 +42,8 @@ struct ClimbResult {
     int solver_failures = 0;            // updates whose status was a failure
     double mean_iterations = 0.0;
     double final_cost = 0.0;            // the cost J of the last update's plan
-    // How the run ended: "climbed", "time_limit", "lost_support", or "plant_failed: ..."
+    // How the run ended: "climbed", "time_limit", "lost_support", "floor_violated",
+    // or "plant_failed: ..."
     // (the plant could not be integrated); the first failed update, if any, is
     // first_failure (the loop kept its previous plan then and went on).
     std::string status;
@@ -51,6 +53,14 @@ struct ClimbResult {
     std::vector<double> start_residuals;  // per tip: fitted tip to its start hold (m); empty: nominal pose
     int start_off_holds = 0;            // tips whose residual exceeds start_tolerance
     std::string solver_version;         // Optimizer::version() of the closed loop's optimiser
+    // The plant check (ClimbOptions::bounds): the deepest any joint point of the plant
+    // went below the floor or beyond an edge over the run (m, 0: never out), and when
+    // one first went further out than floor_tolerance (s, -1: never). A violation
+    // ends the run "floor_violated" (the plant has no contact model: a body in the
+    // floor has no physics left to simulate, and is no climb).
+    double floor_depth = 0.0;
+    double floor_violation_time = -1.0;
+    double predicted_floor_depth = 0.0;  // the same depth over every update's plan (its states)
     std::vector<ClimbTraceRow> trace;
 };
 

@@ -65,7 +65,7 @@ std::vector<double> fit_onto(const climb_model& m, const std::vector<WallHold>& 
 }  // namespace
 
 StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start_holds,
-                         bool on_holds) {
+                         bool on_holds, const WallBounds& bounds, double lift) {
     const int nt = m.ntips;
     StartPose s;
     if (!on_holds) {
@@ -89,6 +89,14 @@ StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall
     for (int h : s.holds)
         if (h < 0 || h >= static_cast<int>(wall.size())) throw std::invalid_argument("climb: a start hold is not on the wall");
     s.x = fit_onto(m, wall, s.holds);
+    if (lift > 0) {
+        // Fitted onto holds low on a wall, the tips' least squares can put the knees in
+        // the floor: lifted out, the tips kept on their holds (a tiny pull only to keep
+        // the step well posed along the redundant joints).
+        std::vector<double> targets;
+        for (int k = 0; k < nt; ++k) targets.insert(targets.end(), {wall[s.holds[k]].x, wall[s.holds[k]].y});
+        lift_into_bounds(m, bounds, targets.data(), 1e-6, lift, s.x);
+    }
     std::vector<double> tips(2 * nt);
     m.tips(s.x.data(), tips.data());
     for (int k = 0; k < nt; ++k) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "climbmpc/model.h"
+#include "solver/boundary.h"
 #include "solver/wall_holds.h"
 
 namespace climb::solver {
@@ -21,8 +22,15 @@ struct StartPose {
 // on_holds false: the nominal pose as it is. Otherwise `start_holds` (one hold per
 // tip, indices into the wall) or, if empty, the holds nearest the nominal tips.
 // Throws std::invalid_argument when a limb has no hold it may use, or start_holds
-// has the wrong size or an index outside the wall.
+// has the wrong size or an index outside the wall. lift > 0: a fit with a joint out
+// of `bounds` (a knee in the floor) is then lifted back in (lift_into_bounds, the
+// weight of the bounds against the tips' unit weight); the residuals are the lifted
+// pose's.
+// The lift's weight the closed loop uses (with a floor weight): a joint in the floor
+// outweighs a tip off its hold by far.
+inline constexpr double start_lift_weight = 1e4;
+
 StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start_holds,
-                         bool on_holds);
+                         bool on_holds, const WallBounds& bounds = {}, double lift = 0.0);
 
 }  // namespace climb::solver
