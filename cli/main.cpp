@@ -81,6 +81,9 @@ void print_summary(const RunRecord& r) {
     } else if (r.status == "lost_support") {
         std::printf("lost support at %.2f s (too few limbs holding): best height %.2f m of %.2f m\n",
                     r.result.lost_support_time, m.best_height, r.spec.wall->goal_height);
+    } else if (r.status == "floor_violated") {
+        std::printf("floor violated at %.2f s (a joint in the floor or beyond an edge): best height %.2f m of %.2f m\n",
+                    r.result.floor_violation_time, m.best_height, r.spec.wall->goal_height);
     } else {
         std::printf("not climbed: best height %.2f m of %.2f m\n", m.best_height, r.spec.wall->goal_height);
     }

@@ -85,6 +85,8 @@ void Progress::finished(const RunRecord& r, int climbed, int errors) {
         else if (r.status == "not_climbed") what = fmt::format("not climbed (best height {:.2f} m)", r.result.metrics.best_height);
         else if (r.status == "lost_support")
             what = fmt::format("lost support at {:.1f} s (best height {:.2f} m)", r.result.lost_support_time, r.result.metrics.best_height);
+        else if (r.status == "floor_violated")
+            what = fmt::format("floor violated at {:.1f} s (best height {:.2f} m)", r.result.floor_violation_time, r.result.metrics.best_height);
         else what = "error: " + r.error;
         std::fprintf(stderr, "[%d/%d] %s: %s, solve median %.3f ms (%s)\n", count_, total_, r.spec.run_id.c_str(),
                      what.c_str(), r.result.solve_time.median, format_duration(r.run_seconds).c_str());

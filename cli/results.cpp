@@ -115,6 +115,8 @@ std::vector<std::string> runs_row(const RunRecord& r) {
     for (std::size_t k = 0; k < r.limb_names.size(); ++k) limbs += (k ? ";" : "") + r.limb_names[k];
     for (std::size_t k = 0; k < m.hold_sequence.size(); ++k) sequences += (k ? ";" : "") + join(m.hold_sequence[k], ' ');
     const bool ran = r.result.updates > 0;
+    // A run that ended at its start (a start in the floor) has a plant depth but no plans.
+    const bool started = ran || r.result.status == "floor_violated";
     std::string residuals;  // per limb, in metres to 0.1 mm
     for (std::size_t k = 0; k < r.result.start_residuals.size(); ++k)
         residuals += (k ? ";" : "") + num(std::round(r.result.start_residuals[k] * 1e4) / 1e4);
@@ -124,7 +126,7 @@ std::vector<std::string> runs_row(const RunRecord& r) {
         limbs, sequences, ran ? std::to_string(m.support_min) : "", ran ? num(m.share_support_ge2) : "",
         ran ? num(m.share_support_ge3) : "", ran ? std::to_string(m.downward_regrasps) : "",
         ran ? std::to_string(m.max_limbs_in_flight) : "", time_num(r.result.lost_support_time), residuals,
-        ran ? std::to_string(r.result.start_off_holds) : "", ran ? num(r.result.floor_depth) : "",
+        ran ? std::to_string(r.result.start_off_holds) : "", started ? num(r.result.floor_depth) : "",
         ran ? num(r.result.predicted_floor_depth) : "",
         r.result.floor_violation_time >= 0 ? time_num(r.result.floor_violation_time) : "", std::to_string(r.result.updates),
         std::to_string(r.result.solver_failures), r.first_failure, ran ? num(r.result.mean_iterations) : "",

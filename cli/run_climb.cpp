@@ -50,8 +50,8 @@ RunRecord run_climb(const RunSpec& spec) {
         if (s.rfind("plant_failed", 0) == 0) {
             rec.status = "error";
             rec.error = s;
-        } else if (s == "lost_support") {
-            rec.status = "lost_support";
+        } else if (s == "lost_support" || s == "floor_violated") {
+            rec.status = s;
         } else {
             rec.status = rec.result.metrics.climbed ? "climbed" : "not_climbed";
         }

@@ -80,11 +80,17 @@ RunComparison compare_run(const Run& a, const Run& b, const Results& base, const
     if (a.climbed && !b.climbed && !b_err)
         c.regressions.push_back(b.status == "lost_support"
                                     ? fmt::format("no longer climbs: loses support (best {:.2f} m)", b.best_height_m)
+                                : b.status == "floor_violated"
+                                    ? fmt::format("no longer climbs: goes into the floor (best {:.2f} m)", b.best_height_m)
                                     : fmt::format("no longer climbs (best {:.2f} m)", b.best_height_m));
     if (a.status != "lost_support" && b.status == "lost_support" && !a.climbed)
         c.regressions.push_back("loses support now");
     if (a.status == "lost_support" && b.status != "lost_support" && !b_err && !b.climbed)
         c.improvements.push_back("no longer loses support");
+    if (a.status != "floor_violated" && b.status == "floor_violated" && !a.climbed)
+        c.regressions.push_back("goes into the floor now");
+    if (a.status == "floor_violated" && b.status != "floor_violated" && !b_err && !b.climbed)
+        c.improvements.push_back("no longer goes into the floor");
     if (!a.climbed && b.climbed) c.improvements.push_back("climbs now");
     c.best_height_change_m = b.best_height_m - a.best_height_m;
     if (a.climb_time_s && b.climb_time_s) {

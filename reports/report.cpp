@@ -118,12 +118,14 @@ ReportFiles write_report(const ReportOptions& opt) {
     doc.title = "climbmpc report: " + fs::path(opt.results_dir).lexically_normal().filename().string();
     if (doc.title == "climbmpc report: ") doc.title = "climbmpc report";
     {
-        int climbed = 0, errors = 0, lost = 0;
-        for (const Run& r : res.runs) climbed += r.climbed, errors += r.status == "error", lost += r.status == "lost_support";
+        int climbed = 0, errors = 0, lost = 0, floor = 0;
+        for (const Run& r : res.runs)
+            climbed += r.climbed, errors += r.status == "error", lost += r.status == "lost_support",
+                floor += r.status == "floor_violated";
         doc.paragraph(plain(fmt::format("{} runs on {} walls with {} solver configurations: {} climbed, {} did not ({} of them "
-                                        "lost support), {} errored. ",
+                                        "lost support, {} went into the floor), {} errored. ",
                                         res.runs.size(), walls.size(), configs.size(), climbed,
-                                        static_cast<int>(res.runs.size()) - climbed - errors, lost, errors)) +
+                                        static_cast<int>(res.runs.size()) - climbed - errors, lost, floor, errors)) +
                       plain("Results folder ") + code(opt.results_dir) + plain("."));
         const nlohmann::json& m = res.meta;
         doc.paragraph(plain(fmt::format("climbmpc {} (git {}), {} {}, on {} ({} cores, {} jobs); {} to {}; sweep file: {}.",
@@ -135,7 +137,9 @@ ReportFiles write_report(const ReportOptions& opt) {
                       plain(" is holding for at least t_grasp_min; a run has ") + bold("climbed") +
                       plain(" when the waist reaches the wall's goal height with support all the way (a run that does not is a "
                             "failure, shown with its best height; one whose support fell below min_support for longer than "
-                            "support_grace ends ") + bold("lost support") + plain("); ") +
+                            "support_grace ends ") + bold("lost support") +
+                            plain(", one with a joint more than floor_tolerance in the floor ends ") + bold("floor violated") +
+                            plain("); ") +
                       bold("support") + plain(" is how many limbs hold; ") + bold("solve time") +
                       plain(" is one control update's optimisation, and the real-time factor (RT) is dt_ctrl over its median."));
     }
@@ -249,6 +253,7 @@ ReportFiles write_report(const ReportOptions& opt) {
                             Cell(r.status == "error"          ? "error: " + r.error
                                  : r.climbed                      ? "yes"
                                  : r.status == "lost_support"     ? "no: lost support at " + r.get("lost_support_s") + " s"
+                                 : r.status == "floor_violated"   ? "no: in the floor at " + r.get("floor_violation_s") + " s"
                                                                   : "no",
                                  r.status == "error" ? "bad" : r.climbed ? "" : "fail"),
                             Cell(r.climb_time_s ? fmt::format("{:.2f}", *r.climb_time_s) : "", r.climb_time_s ? "" : "muted"),

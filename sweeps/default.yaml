@@ -6,7 +6,7 @@ description: >-
   (L-BFGS: its default SLSQP takes ~0.5 s per update) and the patent's own release
   rule on the two reference walls; three start perturbations on the grid.
 parameters:
-  dt_ctrl: 0.01        # the reference scenario (spec section 6)
+  dt_ctrl: 0.01        # the reference scenario (docs/method.md §6)
 sweeps:
   - walls: ../walls/*.yaml
     solvers: [rti, sqp, cgmres, ipopt]

@@ -436,3 +436,28 @@ TEST(ClimbCli, StartOffItsHoldsIsAWarningAndAStrictError) {
     EXPECT_EQ(run_climb_binary("walls validate " + quote(wall("grid")), dir).code, 0);
     EXPECT_EQ(run_climb_binary("walls validate --strict " + quote(wall("random60")), dir).code, 0);
 }
+
+// The low start on the grid without the floor penalty (and so without the lifted start)
+// has its knees in the floor: the run ends floor_violated at once, says so, and the row
+// carries the time and the depth; with the default weight it starts out of the floor.
+TEST(ClimbCli, AStartInTheFloorEndsTheRunFloorViolated) {
+    const std::string dir = scratch("floor");
+    const std::string args = " --wall " + quote(wall("grid_low")) + " --set dt_ctrl=0.05 --set time_limit=0.5 --out ";
+    const Result r = run_climb_binary("run --set floor_weight=0" + args + quote(dir + "/off"), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("floor violated at 0.00 s"), std::string::npos) << r.out;
+    const auto runs = rows_of(dir + "/off/runs.csv");
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].at("status"), "floor_violated");
+    EXPECT_EQ(runs[0].at("climbed"), "false");
+    EXPECT_EQ(runs[0].at("floor_violation_s"), "0");
+    EXPECT_GT(std::stod(runs[0].at("floor_depth_m")), 0.1);
+
+    const Result on = run_climb_binary("run" + args + quote(dir + "/on"), dir);
+    ASSERT_EQ(on.code, 0) << on.err;
+    const auto lifted = rows_of(dir + "/on/runs.csv");
+    ASSERT_EQ(lifted.size(), 1u);
+    EXPECT_EQ(lifted[0].at("status"), "not_climbed");  // 0.5 s is no climb, but nothing in the floor
+    EXPECT_EQ(lifted[0].at("floor_violation_s"), "");
+    EXPECT_LT(std::stod(lifted[0].at("floor_depth_m")), 0.005);
+}

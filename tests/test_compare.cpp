@@ -258,12 +258,41 @@ TEST(Compare, LostSupportIsARegressionAndTheReportSaysWhen) {
     EXPECT_EQ(o.code, 1) << o.out << o.err;
     EXPECT_EQ(with_verdict(o.cmp, Verdict::Regressed), (std::set<std::string>{lost})) << o.out;
     for (const RunComparison& r : o.cmp.matched)
-        if (r.cand->run_id == lost)
+        if (r.cand->run_id == lost) {
             EXPECT_NE(std::find(r.regressions.begin(), r.regressions.end(), "no longer climbs: loses support (best " +
                                                                                   fmt::format("{:.2f}", r.cand->best_height_m) + " m)"),
                       r.regressions.end());
+        }
     ReportOptions ro;
     ro.results_dir = cand;
     const ReportFiles files = write_report(ro);
     EXPECT_NE(slurp(files.html).find("no: lost support at 4.25 s"), std::string::npos);
+}
+
+// A run that climbed and now goes into the floor is a regression that says so; the
+// report names the time of the violation.
+TEST(Compare, FloorViolatedIsARegressionAndTheReportSaysWhen) {
+    const std::string dir = small_sweep();
+    const std::string cand = copy_folder(dir, "floor");
+    const std::string violated = run_ids(dir)[0];
+    edit_csv(cand + "/runs.csv", [&](std::vector<std::string>& row, const std::map<std::string, std::size_t>& c) {
+        if (row[c.at("run_id")] != violated) return;
+        row[c.at("climbed")] = "false";
+        row[c.at("climb_time_s")] = "";
+        row[c.at("status")] = "floor_violated";
+        row[c.at("floor_violation_s")] = "3.5";
+    });
+    const Outcome o = compare(dir, cand);
+    EXPECT_EQ(o.code, 1) << o.out << o.err;
+    EXPECT_EQ(with_verdict(o.cmp, Verdict::Regressed), (std::set<std::string>{violated})) << o.out;
+    for (const RunComparison& r : o.cmp.matched)
+        if (r.cand->run_id == violated) {
+            EXPECT_NE(std::find(r.regressions.begin(), r.regressions.end(),
+                                "no longer climbs: goes into the floor (best " + fmt::format("{:.2f}", r.cand->best_height_m) + " m)"),
+                      r.regressions.end());
+        }
+    ReportOptions ro;
+    ro.results_dir = cand;
+    const ReportFiles files = write_report(ro);
+    EXPECT_NE(slurp(files.html).find("no: in the floor at 3.5 s"), std::string::npos);
 }
