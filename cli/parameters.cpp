@@ -149,6 +149,7 @@ const std::vector<Parameter>& table() {
         real_param("qh_leak", "1/s", "arbitration: leak of Qh", F(o.climb.qh_leak), 0.0, false),
         real_param("regrasp_timeout", "s", "arbitration: time in flight before settling for a near hold", F(o.climb.regrasp_timeout), 0.0, true),
         real_param("reach_fraction", "", "arbitration: holds offered within this fraction of a limb's length", F(o.climb.reach_fraction), 0.0, true),
+        real_param("guide_step", "m", "arbitration: a guide well this far from the moving tip towards its nearest offered hold, while that is farther (0: none)", F(o.climb.guide_step), 0.0, false),
         real_param("r_grasp", "m", "a tip this close to a hold starts holding it", F(o.climb.metrics.r_grasp), 0.0, true),
         real_param("r_release", "m", "a holding tip lets go beyond this distance (>= r_grasp)", F(o.climb.metrics.r_release), 0.0, true),
         real_param("t_grasp_min", "s", "shortest holding interval that counts as a grasp", F(o.climb.metrics.t_grasp_min), 0.0, false),

@@ -54,6 +54,12 @@ struct ClimbOptions {
     double qh_leak = 0.0;         // 1/s: Qh' = v_ref - v_y - qh_leak Qh (docs/method.md §8 measured it to stall); 0: none
     double regrasp_timeout = 2.0; // s in flight before the limb settles for a near hold
     double reach_fraction = 0.9;  // a moving limb is offered only holds this close to its root (x its length)
+    // The guide well: a hold of the field is a well about 1/sqrt(sigma) wide (0.1 m),
+    // which pulls nothing from 0.3 m and more. While the moving limb's nearest offered
+    // hold is farther than guide_step from its tip, the limb's field also has a guide
+    // well of that hold's stability guide_step from the tip towards it, moved with the
+    // tip at every update (a hold drawn nearer, for that limb only). 0: no guide.
+    double guide_step = 0.0;      // m
     // r_grasp, r_release, t_grasp_min (goal_height is set from above): a tip that
     // comes within 5 cm holds until it is 8 cm away (hysteresis, solver/metrics.h).
     MetricsOptions metrics = {0.05, 0.08, 0.1};

@@ -43,6 +43,11 @@ ArbitratedRelease::ArbitratedRelease(const climb_model& m, const std::vector<Wal
 // Each limb starts attached to the hold nearest its tip.
 void ArbitratedRelease::start(const LoopState& s, Ocp& ocp) {
     for (int k = 0; k < m_.ntips; ++k) own_[k] = nearest_hold(wall_, k, s.tips);
+    if (o_.guide_step > 0) {
+        // One more hold in the OCP, after the wall's: the guide well (no limb's yet).
+        guide_ = ocp.n_holds();
+        ocp.holds.insert(ocp.holds.end(), {0.0, 0.0, 0.0, 0.0});
+    }
     update(s, ocp);
 }
 
@@ -63,6 +68,7 @@ void ArbitratedRelease::update(const LoopState& s, Ocp& ocp) {
             if (visible(k, static_cast<int>(j), t, waist_y)) mask |= 1u << k;
         ocp.holds[j * CLIMB_HOLD_STRIDE + 3] = static_cast<double>(mask & wall_[j].mask);
     }
+    if (guide_ >= 0) place_guide(t, s.tips, waist_y, ocp);
     for (int k = 0; k < m_.ntips; ++k) {
         // Only a limb that is looking for a higher hold is free of the holding
         // weight and rewarded for rising; one that settles after its timeout is
@@ -77,6 +83,32 @@ void ArbitratedRelease::update(const LoopState& s, Ocp& ocp) {
         ocp.p[m_.p_smf + k] = o_.smf(m_, k) * w;
         ocp.p[m_.p_sh + k] = searching ? o_.sh(m_, k) : 0.0;
     }
+}
+
+// The guide well of the searching limb: guide_step from its tip towards the nearest
+// hold its field offers, while that hold is farther than guide_step (nearer, its own
+// well pulls). Only the OCP sees it: grasps are of the wall's holds.
+void ArbitratedRelease::place_guide(double t, const double* tips, double waist_y, Ocp& ocp) const {
+    double* g = &ocp.holds[static_cast<std::size_t>(guide_) * CLIMB_HOLD_STRIDE];
+    g[3] = 0.0;  // no limb's
+    const int k = flying_;
+    if (k < 0 || t - since_ >= o_.regrasp_timeout) return;
+    int target = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < wall_.size(); ++j) {
+        if (!((wall_[j].mask >> k) & 1u) || !visible(k, static_cast<int>(j), t, waist_y)) continue;
+        const double d = distance(k, tips, static_cast<int>(j));
+        if (d < best) {
+            best = d;
+            target = static_cast<int>(j);
+        }
+    }
+    if (target < 0 || best <= o_.guide_step) return;
+    const double f = o_.guide_step / best;
+    g[0] = tips[2 * k] + f * (wall_[target].x - tips[2 * k]);
+    g[1] = tips[2 * k + 1] + f * (wall_[target].y - tips[2 * k + 1]);
+    g[2] = wall_[target].s;
+    g[3] = static_cast<double>(1u << k);
 }
 
 // Clamps and leak belong to the arbitration; the patent's rule has neither.

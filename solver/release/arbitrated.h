@@ -29,6 +29,7 @@ private:
     double since_ = 0.0;           // when it was designated
     int fallback_ = -1;            // after the timeout: the one hold it may take
     int fallback_period_ = 0;      // timeouts elapsed when fallback_ was chosen
+    int guide_ = -1;               // the guide well's index in the OCP's holds, or -1 (no guide)
     std::vector<int> root_link_;   // per limb: the link its chain hangs off (-1 = waist)
     std::vector<double> reach_;    // per limb: length of its chain
     std::vector<double> points_;   // link_points of the current state
@@ -41,6 +42,7 @@ private:
     void detect_grasp(double t, const double* tips, double waist_y);
     bool has_candidate(int k, double waist_y) const;
     void choose_limb(double t, const double* tips, double waist_y, const double* qh);
+    void place_guide(double t, const double* tips, double waist_y, Ocp& ocp) const;
 };
 
 }  // namespace climb::solver
