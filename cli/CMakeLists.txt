@@ -2,6 +2,7 @@
 add_library(climb_walls STATIC
   wall_file.cpp
   wall_families.cpp
+  moonboard_import.cpp
   walls_command.cpp)
 target_include_directories(climb_walls PUBLIC ${PROJECT_SOURCE_DIR})
 # `walls list` with no folder lists the source tree's walls/.
@@ -9,7 +10,8 @@ target_compile_definitions(climb_walls PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURC
 # xxHash (Debian libxxhash-dev) ships a pkg-config file, no CMake package.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-target_link_libraries(climb_walls PUBLIC yaml-cpp CLI11::CLI11 PRIVATE climb_yaml_entry PkgConfig::XXHASH)
+# The MoonBoard importer reads the dataset's CSV (quoted names with commas) with climb_csv.
+target_link_libraries(climb_walls PUBLIC yaml-cpp CLI11::CLI11 climb_csv PRIVATE climb_yaml_entry PkgConfig::XXHASH)
 
 
 # The `climb` program: runs, sweeps and the results folder (README "The climb program").

@@ -76,6 +76,10 @@ void print_summary(const RunRecord& r) {
     if (r.status == "error") {
         std::printf("error: %s\n", r.error.c_str());
         if (r.result.updates == 0) return;
+    } else if (m.climbed && !r.spec.wall->finish.empty()) {
+        std::string ids;
+        for (int id : r.spec.wall->finish) ids += (ids.empty() ? "" : " ") + std::to_string(id);
+        std::printf("climbed in %.2f s (a hand on finish hold %s)\n", m.climb_time, ids.c_str());
     } else if (m.climbed) {
         std::printf("climbed in %.2f s (goal %.2f m)\n", m.climb_time, r.spec.wall->goal_height);
     } else if (r.status == "lost_support") {

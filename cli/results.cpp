@@ -80,7 +80,10 @@ const std::vector<std::string> kResultFiles = {"runs.csv", "grasps.csv", "meta.j
 }  // namespace
 
 std::vector<std::string> runs_columns() {
-    std::vector<std::string> c = {"run_id", "wall", "wall_file", "wall_hash", "robot", "solver", "solver_version", "integrator"};
+    std::vector<std::string> c = {"run_id", "wall", "wall_file", "wall_hash"};
+    // The wall's route (walls/README.md `route`), empty for a wall that is no route.
+    for (const char* name : {"grade", "grade_index", "problem_id"}) c.push_back(name);
+    for (const char* name : {"robot", "solver", "solver_version", "integrator"}) c.push_back(name);
     for (const ParameterInfo& p : parameters()) c.push_back(p.name);
     for (const char* name : {"seed", "repeat", "climbed", "climb_time_s", "best_height_m", "n_grasps", "limbs",
                              "hold_sequences", "support_min", "support_ge2_frac", "support_ge3_frac", "downward_regrasps",
@@ -108,8 +111,12 @@ std::vector<std::string> runs_row(const RunRecord& r) {
     const auto& m = r.result.metrics;
     const auto& t = r.result.solve_time;
     const bool error = r.status == "error";
-    std::vector<std::string> row = {s.run_id, s.wall ? s.wall->name : "", s.wall_file, s.wall_hash, s.robot, s.solver,
-                                    r.solver_version, s.integrator};
+    std::vector<std::string> row = {s.run_id, s.wall ? s.wall->name : "", s.wall_file, s.wall_hash};
+    const climb::walls::Route* route = s.wall && s.wall->route ? &*s.wall->route : nullptr;
+    row.push_back(route ? route->grade : "");
+    row.push_back(route && route->grade_index ? std::to_string(*route->grade_index) : "");
+    row.push_back(route ? std::to_string(route->problem_id) : "");
+    row.insert(row.end(), {s.robot, s.solver, r.solver_version, s.integrator});
     row.insert(row.end(), r.parameter_values.begin(), r.parameter_values.end());
     std::string limbs, sequences;
     for (std::size_t k = 0; k < r.limb_names.size(); ++k) limbs += (k ? ";" : "") + r.limb_names[k];

@@ -19,6 +19,13 @@ std::vector<WallHold> solver_wall(const climb::walls::Wall& wall) {
     return holds;
 }
 
+std::vector<int> wall_finish_holds(const climb::walls::Wall& wall) {
+    std::vector<int> finish;
+    for (int id : wall.finish)
+        for (std::size_t i = 0; i < wall.holds.size(); ++i)
+            if (wall.holds[i].id == id) finish.push_back(static_cast<int>(i));
+    return finish;
+}
 
 RunRecord run_climb(const RunSpec& spec) {
     const auto begin = std::chrono::steady_clock::now();
@@ -39,6 +46,7 @@ RunRecord run_climb(const RunSpec& spec) {
         o.climb.seed = spec.seed;
         o.climb.record_trace = spec.trace;
         o.climb.start_holds = wall_start_holds(wall, *m);
+        o.climb.finish_holds = wall_finish_holds(wall);
         // The wall's extent (walls/README.md: the floor y = 0; with edges=wall also
         // x in [-width/2, width/2]).
         const double edge = o.wall_edges ? wall.width / 2 : HUGE_VAL;

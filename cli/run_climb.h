@@ -18,7 +18,7 @@ struct RunRecord {
     climb::solver::ClimbResult result;
     std::vector<std::string> limb_names;
     std::string solver_version;
-    // "climbed" (the goal reached with support), "not_climbed" (the time limit),
+    // "climbed" (the goal reached, or a finish hold grasped by a hand, with support), "not_climbed" (the time limit),
     // "lost_support" (fewer than min_support limbs held for longer than support_grace)
     // or "error"
     std::string status;
@@ -31,5 +31,7 @@ RunRecord run_climb(const RunSpec& spec);
 
 // The solver core's walls (indices in the wall's hold order) and start holds.
 std::vector<climb::solver::WallHold> solver_wall(const climb::walls::Wall& wall);
+// The wall's finish holds as indices into solver_wall(wall) (ClimbOptions::finish_holds).
+std::vector<int> wall_finish_holds(const climb::walls::Wall& wall);
 
 }  // namespace climb::cli

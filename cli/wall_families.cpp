@@ -98,7 +98,7 @@ std::vector<Hold> grid_holds(const P& p, Draw& draw, double skip_lo, double skip
             // Drawn for every site, kept or not, so the band does not shift the others' draws.
             const double s = stability(draw.in(p.s_min, p.s_max));
             if (y > skip_lo && y < skip_hi) continue;
-            holds.push_back({0, position((c - 0.5 * (p.columns - 1)) * p.dx), y, s, kAllLimbs});
+            holds.push_back({0, position((c - 0.5 * (p.columns - 1)) * p.dx), y, s, kAllLimbs, {}});
         }
     }
     return holds;
@@ -116,7 +116,7 @@ std::vector<Hold> uniform_holds(const P& p, Draw& draw) {
         // A wall file may not have two holds at one spot (1 mm): draw again.
         if (std::any_of(holds.begin(), holds.end(), [&](const Hold& h) { return std::hypot(h.x - x, h.y - y) < 1e-3; }))
             continue;
-        holds.push_back({0, x, y, s, kAllLimbs});
+        holds.push_back({0, x, y, s, kAllLimbs, {}});
     }
     return holds;
 }
@@ -153,7 +153,7 @@ std::vector<Hold> poisson_holds(const P& p, Draw& draw) {
         const auto [cx, cy] = cell_of(x, y);
         grid[static_cast<std::size_t>(cy) * nx + cx] = static_cast<int>(holds.size());
         active.push_back(holds.size());
-        holds.push_back({0, x, y, stability(draw.in(p.s_min, p.s_max)), kAllLimbs});
+        holds.push_back({0, x, y, stability(draw.in(p.s_min, p.s_max)), kAllLimbs, {}});
     };
     // Rounding to 0.1 mm happens before the distance test, so the rounded holds keep it.
     add(position(draw.in(f.x_lo, f.x_hi)), position(draw.in(f.y_lo, f.y_hi)));
@@ -188,7 +188,7 @@ std::vector<Hold> ladder_holds(const P& p, Draw& draw) {
         for (int k = 0;; ++k) {
             const double y = position(offset + k * p.spacing);
             if (y > f.y_hi) break;
-            holds.push_back({0, x, y, stability(draw.in(p.s_min, p.s_max)), kAllLimbs});
+            holds.push_back({0, x, y, stability(draw.in(p.s_min, p.s_max)), kAllLimbs, {}});
         }
     }
     return holds;
@@ -201,7 +201,7 @@ std::vector<Hold> crux_holds(const P& p, Draw& draw) {
     require(std::abs(p.crux_x) <= 0.5 * p.width, "crux_x is outside the wall");
     require(p.crux_stability > 0 && p.crux_stability <= 1, "crux_stability must be in (0, 1]");
     std::vector<Hold> holds = grid_holds(p, draw, p.band_low, p.band_high);
-    holds.push_back({0, position(p.crux_x), y, stability(p.crux_stability), kAllLimbs});
+    holds.push_back({0, position(p.crux_x), y, stability(p.crux_stability), kAllLimbs, {}});
     return holds;
 }
 

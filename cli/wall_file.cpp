@@ -38,8 +38,9 @@ std::string join_issues(const std::vector<WallIssue>& issues) {
 constexpr double kSameSpot = 1e-3;  // m
 
 const std::initializer_list<const char*> kTopKeys = {
-    "name", "description", "width", "height", "goal_height", "sigma", "start", "generator", "holds"};
-const std::initializer_list<const char*> kHoldKeys = {"id", "x", "y", "stability", "limbs"};
+    "name", "description", "route", "width", "height", "goal_height", "sigma", "start", "finish", "generator", "holds"};
+const std::initializer_list<const char*> kHoldKeys = {"id", "x", "y", "stability", "limbs", "label"};
+const std::initializer_list<const char*> kRouteKeys = {"board", "problem_id", "name", "setter", "grade", "grade_index"};
 
 using climb::common::join;
 using Entry = climb::common::YamlEntry;
@@ -70,6 +71,7 @@ public:
         if (auto e = find(top, "description")) {
             if (auto s = text(*e)) wall.description = *s;
         }
+        if (auto e = find(top, "route")) read_route(*e, wall);
         const auto width = positive(required(top, root, "width"));
         const auto height = positive(required(top, root, "height"));
         if (width) wall.width = *width;
@@ -88,6 +90,7 @@ public:
 
         if (auto e = required(top, root, "holds")) read_holds(*e, wall, width, height);
         if (auto e = find(top, "start")) read_start(*e, wall);
+        if (auto e = find(top, "finish")) read_finish(*e, wall);
         if (auto e = find(top, "generator")) read_generator(*e, wall);
         return wall;
     }
@@ -270,6 +273,12 @@ private:
                 }
                 if (mask != 0) r.hold.limb_mask = mask;
             }
+            if (auto f = find(fs, "label")) {
+                if (auto s = text(*f)) {
+                    if (s->empty()) report(*f, "must not be empty (leave the key out for no label)");
+                    r.hold.label = *s;
+                }
+            }
             wall.holds.push_back(r.hold);
             wall.hold_lines.push_back(item.line);
             read.push_back(r);
@@ -343,6 +352,54 @@ private:
                                   " (see its limbs)");
             }
             wall.start[*k] = *id;
+        }
+    }
+
+    // Route metadata: only problem_id is required (it names the problem on its board).
+    void read_route(const Entry& e, Wall& wall) {
+        if (!e.node.IsMap()) {
+            report(e, "expected a map (board, problem_id, name, setter, grade, grade_index), got " + describe(e.node));
+            return;
+        }
+        const Keys fs = keys(e, e.field, kRouteKeys, "route key");
+        Route route;
+        if (auto f = required(fs, e, "problem_id")) {
+            if (auto id = integer(*f)) route.problem_id = *id;
+        }
+        for (auto [key, out] : {std::pair{"board", &route.board}, {"name", &route.name}, {"setter", &route.setter},
+                                {"grade", &route.grade}}) {
+            if (auto f = find(fs, key)) {
+                if (auto s = text(*f)) *out = *s;
+            }
+        }
+        if (auto f = find(fs, "grade_index")) {
+            if (auto g = integer(*f)) {
+                if (*g < 0) report(*f, std::to_string(*g) + " must be >= 0");
+                route.grade_index = *g;
+            }
+        }
+        wall.route = route;
+    }
+
+    // Finish holds: ids of holds of this wall, each once.
+    void read_finish(const Entry& e, Wall& wall) {
+        wall.finish_line = e.line;
+        if (!e.node.IsSequence()) {
+            report(e, "expected a list of hold ids (e.g. [20, 21]), got " + describe(e.node));
+            return;
+        }
+        const std::vector<Entry> items = sequence(e);
+        if (items.empty()) report(e, "must name at least one hold (leave the key out for a goal_height climb)");
+        for (const Entry& item : items) {
+            const auto id = integer(item);
+            if (!id) continue;
+            if (!wall.find_hold(*id)) {
+                report(item, "unknown hold " + std::to_string(*id) + " (no hold has this id)");
+            } else if (std::find(wall.finish.begin(), wall.finish.end(), *id) != wall.finish.end()) {
+                report(item, "hold " + std::to_string(*id) + " listed twice");
+                continue;
+            }
+            wall.finish.push_back(*id);
         }
     }
 
@@ -442,6 +499,16 @@ std::string write_wall(const Wall& wall) {
     std::string out = "# climbmpc wall file (format: walls/README.md)\n";
     out += "name: " + yaml_string(wall.name) + "\n";
     if (!wall.description.empty()) out += "description: " + yaml_string(wall.description) + "\n";
+    if (wall.route) {
+        const Route& r = *wall.route;
+        out += "route:\n";
+        if (!r.board.empty()) out += "  board: " + yaml_string(r.board) + "\n";
+        out += "  problem_id: " + std::to_string(r.problem_id) + "\n";
+        if (!r.name.empty()) out += "  name: " + yaml_string(r.name) + "\n";
+        if (!r.setter.empty()) out += "  setter: " + yaml_string(r.setter) + "\n";
+        if (!r.grade.empty()) out += "  grade: " + yaml_string(r.grade) + "\n";
+        if (r.grade_index) out += "  grade_index: " + std::to_string(*r.grade_index) + "\n";
+    }
     out += "width: " + format_number(wall.width) + "\n";
     out += "height: " + format_number(wall.height) + "\n";
     out += "goal_height: " + format_number(wall.goal_height) + "\n";
@@ -452,6 +519,11 @@ std::string write_wall(const Wall& wall) {
             items += (items.empty() ? "" : ", ") + std::to_string(limb) + ": " + std::to_string(id);
         }
         out += "start: {" + items + "}\n";
+    }
+    if (!wall.finish.empty()) {
+        std::string items;
+        for (int id : wall.finish) items += (items.empty() ? "" : ", ") + std::to_string(id);
+        out += "finish: [" + items + "]\n";
     }
     if (!wall.generator.empty()) {
         if (wall.generator.front() == '{') {
@@ -465,27 +537,31 @@ std::string write_wall(const Wall& wall) {
 
     // Columns aligned (spaces inside a flow map are free), so a reader can scan them.
     struct Cells {
-        std::string id, x, y, s, limbs;
+        std::string id, x, y, s, limbs, label;
     };
     std::vector<Cells> rows;
-    std::size_t wid = 0, wx = 0, wy = 0, ws = 0;
+    std::size_t wid = 0, wx = 0, wy = 0, ws = 0, wl = 0;
     for (const Hold& h : wall.holds) {
         Cells c{std::to_string(h.id) + ",", format_number(h.x) + ",", format_number(h.y) + ",",
-                format_number(h.stability), ""};
+                format_number(h.stability), "", ""};
         if (h.limb_mask != kAllLimbs) {
             for (int k = 0; k < kMaxLimbs; ++k) {
                 if (h.limb_mask & (1u << k)) c.limbs += (c.limbs.empty() ? "" : ", ") + std::to_string(k);
             }
             c.limbs = ", limbs: [" + c.limbs + "]";
         }
+        if (!h.label.empty()) c.label = " label: " + yaml_string(h.label);
         wid = std::max(wid, c.id.size()), wx = std::max(wx, c.x.size());
-        wy = std::max(wy, c.y.size()), ws = std::max(ws, c.s.size());
+        wy = std::max(wy, c.y.size()), ws = std::max(ws, c.s.size()), wl = std::max(wl, c.limbs.size());
         rows.push_back(std::move(c));
     }
     out += "holds:\n";
     for (const Cells& c : rows) {
+        // Trailing optional keys padded only when something follows them.
+        std::string tail = c.limbs;
+        if (!c.label.empty()) tail = pad(tail + ",", wl + 1) + c.label;
         out += "  - {id: " + pad(c.id, wid) + " x: " + pad(c.x, wx) + " y: " + pad(c.y, wy) + " stability: " +
-               (c.limbs.empty() ? c.s : pad(c.s, ws) + c.limbs) + "}\n";
+               (tail.empty() ? c.s : pad(c.s, ws) + tail) + "}\n";
     }
     return out;
 }
@@ -498,6 +574,12 @@ std::string wall_hash(const Wall& wall) {
     text += "start";
     for (const auto& [limb, id] : wall.start) text += " " + std::to_string(limb) + ":" + std::to_string(id);
     text += "\n";
+    // Only when there are finish holds, so that walls without them keep their hashes.
+    if (!wall.finish.empty()) {
+        text += "finish";
+        for (int id : wall.finish) text += " " + std::to_string(id);
+        text += "\n";
+    }
     char mask[16];
     // + 0.0: -0 and 0 are one position (and compare equal), so one text.
     const auto number = [](double v) { return format_number(v + 0.0); };

@@ -42,8 +42,10 @@ Wall parse_wall(const std::string& yaml_text, const std::string& path_for_messag
 std::string write_wall(const Wall& wall);
 
 // 16 lowercase hex digits: XXH3-64 of a canonical text of what a climb depends on — width,
-// height, goal_height, sigma, start, and every hold (id, x, y, stability, limb mask) in file
-// order. Not name, description, generator or path, nor the file's layout or comments.
+// height, goal_height, sigma, start, finish (only when there are finish holds, so older
+// walls keep their hashes), and every hold (id, x, y, stability, limb mask) in file order.
+// Not name, description, route, generator, hold labels or path, nor the file's layout or
+// comments.
 std::string wall_hash(const Wall& wall);
 
 // Shortest decimal text that reads back as exactly `value` (std::to_chars).

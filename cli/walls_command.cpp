@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "cli/moonboard_import.h"
 #include "cli/wall_families.h"
 #include "cli/wall_file.h"
 
@@ -25,6 +26,7 @@ namespace {
 
 constexpr int kOk = 0;
 constexpr int kBadInput = 2;
+constexpr int kSomeSkipped = 3;  // `import`: some rows skipped, the others written
 
 // Wall files named by the arguments: files as given, folders' *.yaml in name order.
 std::vector<std::string> wall_files(const std::vector<std::string>& args, bool& missing) {
@@ -182,6 +184,57 @@ int run_generate(GenerateArgs& a) {
     return kOk;
 }
 
+struct ImportArgs {
+    std::string holds, problems, out;
+    bool force = false;
+};
+
+// Text to a file unless it already holds exactly that (a re-run changes nothing); a file
+// with other content is replaced only with --force. False (and a message) when refused.
+bool write_unless_same(const std::string& path, const std::string& text, bool force) {
+    std::error_code ec;
+    if (fs::exists(path, ec)) {
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream old;
+        old << in.rdbuf();
+        if (old.str() == text) return true;
+        if (!force) {
+            std::cerr << "climb walls import: " << path << " exists with other content (--force to overwrite)\n";
+            return false;
+        }
+    }
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) std::cerr << "climb walls import: cannot write " << path << "\n";
+    return static_cast<bool>(out);
+}
+
+int run_import_moonboard(const ImportArgs& a) {
+    MoonboardImport imported;
+    try {
+        imported = import_moonboard(a.holds, a.problems);
+    } catch (const std::exception& e) {
+        std::cerr << "climb walls import: " << e.what() << "\n";
+        return kBadInput;
+    }
+    for (const SkippedProblem& s : imported.skipped) std::cerr << "climb walls import: skipped " << s.to_string() << "\n";
+    std::error_code ec;
+    fs::create_directories(a.out, ec);
+    if (ec) {
+        std::cerr << "climb walls import: cannot create " << a.out << ": " << ec.message() << "\n";
+        return kBadInput;
+    }
+    bool written = true;
+    for (const Wall& w : imported.walls)
+        written &= write_unless_same((fs::path(a.out) / moonboard_file_name(w)).string(), write_wall(w), a.force);
+    const std::size_t total = imported.walls.size() + imported.skipped.size();
+    std::cout << "imported " << imported.walls.size() << " of " << total << " problems into " << a.out << " ("
+              << imported.skipped.size() << " skipped)\n";
+    if (!written) return kBadInput;
+    return imported.skipped.empty() ? kOk : kSomeSkipped;
+}
+
 }  // namespace
 
 void add_walls_command(CLI::App& app, int* exit_code, StrictCheck strict) {
@@ -220,6 +273,19 @@ void add_walls_command(CLI::App& app, int* exit_code, StrictCheck strict) {
         gen->param_options.emplace_back(q.name, o);
     }
     generate->callback([gen, exit_code] { *exit_code = run_generate(*gen); });
+
+    CLI::App* import = walls->add_subcommand("import", "Make wall files from a dataset of routes (walls/README.md)");
+    import->require_subcommand(1);
+    auto imp = std::make_shared<ImportArgs>();
+    CLI::App* moon = import->add_subcommand(
+        "moonboard", "Every problem of a MoonBoard holds + problems CSV pair as DIR/moonboard_<problem_id>.yaml; "
+                     "exit 3 if some problems were skipped (each on stderr, the others written)");
+    moon->add_option("--holds", imp->holds, "Holds file (hold_id, x_m, y_m, ease_left_0_9, ease_right_0_9, ...)")->required();
+    moon->add_option("--problems", imp->problems, "Problems file (problem_id, name, setter, grade_font, grade_index, "
+                                                  "start_holds, mid_holds, finish_holds, ...)")->required();
+    moon->add_option("--out", imp->out, "Folder for the wall files (made if missing)")->required();
+    moon->add_flag("--force", imp->force, "Overwrite wall files that exist with other content");
+    moon->callback([imp, exit_code] { *exit_code = run_import_moonboard(*imp); });
 }
 
 }  // namespace climb::walls

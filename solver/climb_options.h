@@ -29,6 +29,11 @@ struct ClimbOptions {
     double dt_ctrl = 0.01;      // s, update period
     double time_limit = 60.0;   // s
     double goal_height = 3.0;   // waist y (m)
+    // Finish holds (indices into the wall; the MoonBoard rule): not empty, the climb is
+    // done when a hand (a tip that is not a foot, solver/limbs.h) grasps one of them
+    // (metrics.h: within r_grasp for t_grasp_min), at that grasp's start, and goal_height
+    // no longer decides. The loop stops there.
+    std::vector<int> finish_holds;
     double v_ref = 0.1;         // m/s
     int stages = 20;
     double horizon = 1.0;       // s
@@ -56,7 +61,8 @@ struct ClimbOptions {
     double reach_fraction = 0.9;  // a moving limb is offered only holds this close to its root (x its length)
     // r_grasp, r_release, t_grasp_min (goal_height is set from above): a tip that
     // comes within 5 cm holds until it is 8 cm away (hysteresis, solver/metrics.h).
-    MetricsOptions metrics = {0.05, 0.08, 0.1};
+    // The finish holds are ClimbOptions::finish_holds (the loop sets them and the hands).
+    MetricsOptions metrics = {0.05, 0.08, 0.1, std::numeric_limits<double>::quiet_NaN(), {}, ~0u};
     // Support: once at least min_support limbs hold, a run whose support stays
     // below that for longer than support_grace ends "lost_support" (a climber
     // that lets go of everything falls: 0.2 s of free fall is 0.2 m).

@@ -1,5 +1,6 @@
 #include "solver/closed_loop.h"
 
+#include "solver/limbs.h"
 #include "solver/plant.h"
 #include "solver/release/release_rule.h"
 #include "solver/start_pose.h"
@@ -17,6 +18,18 @@ namespace climb::solver {
 ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o) {
     if (wall.empty()) throw std::invalid_argument("climb: a wall needs holds");
     const int nt = m.ntips, nx = m.nx, nu = m.nu;
+    // The finish rule's holds must be holds a hand may take, or no run could finish.
+    unsigned hands = 0;
+    for (int k = 0; k < nt && k < 32; ++k)
+        if (!is_foot(m, k)) hands |= 1u << k;
+    bool finish_for_a_hand = o.finish_holds.empty();
+    for (int j : o.finish_holds) {
+        if (j < 0 || static_cast<std::size_t>(j) >= wall.size())
+            throw std::invalid_argument("climb: finish hold index " + std::to_string(j) + " is not a hold of the wall");
+        finish_for_a_hand |= (wall[static_cast<std::size_t>(j)].mask & hands) != 0;
+    }
+    if (!finish_for_a_hand)
+        throw std::invalid_argument("climb: no hand of robot " + std::string(m.name) + " may use a finish hold");
     for (const auto& [name, w] : {std::pair{"Sm_limbs", &o.Sm_limbs}, {"Smf_limbs", &o.Smf_limbs}, {"Sh_limbs", &o.Sh_limbs}})
         if (!w->per_limb.empty() && static_cast<int>(w->per_limb.size()) != nt)
             throw std::invalid_argument(std::string("climb: ") + name + " has " + std::to_string(w->per_limb.size()) +
@@ -93,6 +106,9 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     for (const WallHold& h : wall) points.push_back({h.id, h.x, h.y});
     MetricsOptions mo = o.metrics;
     mo.goal_height = o.goal_height;
+    mo.finish_holds = o.finish_holds;
+    mo.finish_limbs = hands;
+    const bool finish_rule = !o.finish_holds.empty();
     HoldingTracker holding(points, nt, mo);
     bool supported = false;  // min_support reached at some time
     double below_since = std::numeric_limits<double>::quiet_NaN();
@@ -120,10 +136,12 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
             r.status = "floor_violated";
             break;
         }
-        if (x[m.nlinks + 1] >= o.goal_height || step == steps) break;
+        holding.update(t, tips.data());
+        // Done: the waist at the goal, or (the finish rule) a hand has grasped a finish hold.
+        const bool done = finish_rule ? finish_reached(holding, mo, t, o.dt_ctrl) : x[m.nlinks + 1] >= o.goal_height;
+        if (done || step == steps) break;
         // A climb needs support: once established, a run that has fewer than
         // min_support limbs holding for longer than support_grace has fallen.
-        holding.update(tips.data());
         if (holding.support() >= o.min_support) {
             supported = true;
             below_since = std::numeric_limits<double>::quiet_NaN();

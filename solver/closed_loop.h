@@ -1,7 +1,8 @@
 // The closed loop of docs/method.md §4: at every update solve the OCP from the
 // measured state, apply the first input, advance the plant by dt_ctrl, update
 // the speed-lag weights Qh from the plant's motion, and stop when the waist
-// reaches the goal or the time runs out.
+// reaches the goal (or, with finish holds, a hand has grasped one) or the time
+// runs out.
 //
 // Which limb may let go and which holds each limb's field sums is the release
 // rule's (solver/release/: `patent`, `arbitrated`), called once per update.

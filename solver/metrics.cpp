@@ -44,7 +44,7 @@ double ratio(double num, double den) {
 }  // namespace
 
 HoldingTracker::HoldingTracker(const std::vector<HoldPoint>& holds, int ntips, const MetricsOptions& options)
-    : holds_(holds), held_(static_cast<std::size_t>(std::max(ntips, 0)), -1) {
+    : holds_(holds), held_(static_cast<std::size_t>(std::max(ntips, 0)), -1), since_(held_.size(), kNaN) {
   if (!(options.r_grasp >= 0.0)) throw std::invalid_argument("climb_metrics: r_grasp must be >= 0");
   const double r_release = std::isnan(options.r_release) ? options.r_grasp : options.r_release;
   if (!(r_release >= options.r_grasp)) throw std::invalid_argument("climb_metrics: r_release must be >= r_grasp");
@@ -52,12 +52,13 @@ HoldingTracker::HoldingTracker(const std::vector<HoldPoint>& holds, int ntips, c
   r_release2_ = r_release * r_release;
 }
 
-const std::vector<int>& HoldingTracker::update(const double* tip_xy) {
+const std::vector<int>& HoldingTracker::update(double t, const double* tip_xy) {
   for (std::size_t k = 0; k < held_.size(); ++k) {
     const double x = tip_xy[2 * k], y = tip_xy[2 * k + 1];
     double d2_new = 0.0;
     const int grasped = nearest_within(x, y, holds_, r_grasp2_, &d2_new);
     int& h = held_[k];
+    const int before = h;
     if (h >= 0) {
       const double dx = x - holds_[static_cast<std::size_t>(h)].x, dy = y - holds_[static_cast<std::size_t>(h)].y;
       const double d2 = dx * dx + dy * dy;
@@ -66,8 +67,22 @@ const std::vector<int>& HoldingTracker::update(const double* tip_xy) {
     } else {
       h = grasped;
     }
+    if (h < 0) since_[k] = kNaN;
+    else if (h != before) since_[k] = t;
   }
   return held_;
+}
+
+bool finish_reached(const HoldingTracker& tracker, const MetricsOptions& options, double t, double dt) {
+  const std::vector<int>& held = tracker.held();
+  for (std::size_t k = 0; k < held.size() && k < 32; ++k) {
+    if (held[k] < 0 || !((options.finish_limbs >> k) & 1u)) continue;
+    if (std::find(options.finish_holds.begin(), options.finish_holds.end(), held[k]) == options.finish_holds.end())
+      continue;
+    // The interval so far ends at t + dt (the sample's period), as climb_metrics counts it.
+    if (t + dt - tracker.holding_since(static_cast<int>(k)) >= options.t_grasp_min - kGraspTimeTolerance) return true;
+  }
+  return false;
 }
 
 int HoldingTracker::support() const {
@@ -105,10 +120,15 @@ ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
   if (n >= 2) dt[n - 1] = dt[n - 2];
   for (double d : dt) m.duration += d;
 
-  // Climb time and best height.
+  const bool finish_rule = !options.finish_holds.empty();
+  for (int j : options.finish_holds)
+    if (j < 0 || static_cast<std::size_t>(j) >= holds.size())
+      throw std::invalid_argument("climb_metrics: finish hold index " + std::to_string(j) + " is not a hold");
+
+  // Climb time (by goal_height; the finish rule's below, from the grasps) and best height.
   for (std::size_t i = 0; i < n; ++i) {
     const double wy = samples[i].waist_y;
-    if (!m.climbed && wy >= options.goal_height) {
+    if (!finish_rule && !m.climbed && wy >= options.goal_height) {
       m.climbed = true;
       m.climb_time = samples[i].t;
     }
@@ -149,6 +169,21 @@ ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
   std::stable_sort(m.grasps.begin(), m.grasps.end(), [](const Grasp& a, const Grasp& b) {
     return std::tie(a.start, a.limb) < std::tie(b.start, b.limb);
   });
+
+  // The finish rule: the first grasp of a finish hold by a finish limb, at its start.
+  if (finish_rule) {
+    for (std::size_t k = 0; k < nt && k < 32; ++k) {
+      if (!((options.finish_limbs >> k) & 1u)) continue;
+      for (std::size_t g = 0; g < grasp_hold_index[k].size(); ++g) {
+        const int h = grasp_hold_index[k][g];
+        if (std::find(options.finish_holds.begin(), options.finish_holds.end(), h) == options.finish_holds.end()) continue;
+        const double start = samples[grasp_samples[k][g].first].t;
+        if (!m.climbed || start < m.climb_time) m.climb_time = start;
+        m.climbed = true;
+        break;  // a limb's later grasps start later
+      }
+    }
+  }
 
   for (std::size_t k = 0; k < nt; ++k) {
     const auto& seq = grasp_hold_index[k];

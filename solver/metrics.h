@@ -36,6 +36,10 @@
 //   between are ignored.
 // * Climb time: the time of the first sample with waist_y >= goal_height (a sample time,
 //   not interpolated). goal_height NaN (the default) means the goal is never reached.
+// * Finish holds (the MoonBoard rule): with finish_holds given, goal_height is not used;
+//   the run has climbed when a limb of finish_limbs (the hands) grasps a finish hold, and
+//   the climb time is the start of the first such grasp (its first holding sample). A
+//   touch (shorter than t_grasp_min) does not finish.
 // * Support at a sample: the number of limbs holding some hold (touch or grasp). support_min
 //   is the minimum over all samples (zero-duration samples included); the shares are the
 //   time-weighted fractions of the run with support >= 2 and >= 3. If the run's duration
@@ -73,6 +77,10 @@ struct MetricsOptions {
   double r_release = std::numeric_limits<double>::quiet_NaN();  // m, >= r_grasp; NaN: r_grasp
   double t_grasp_min = 0.1;   // s
   double goal_height = std::numeric_limits<double>::quiet_NaN();  // waist, m; NaN: no goal
+  // Indices into the holds (not ids) whose grasp by a limb of finish_limbs (bit k: tip k)
+  // finishes the climb instead of goal_height; empty: goal_height decides.
+  std::vector<int> finish_holds;
+  unsigned finish_limbs = ~0u;
 };
 
 // A holding interval of at least t_grasp_min.
@@ -103,16 +111,28 @@ class HoldingTracker {
 public:
   // Throws std::invalid_argument for r_grasp negative or NaN, or r_release < r_grasp.
   HoldingTracker(const std::vector<HoldPoint>& holds, int ntips, const MetricsOptions& options);
-  // The next sample's tips (2*ntips): which hold each tip holds (index into holds, -1: none).
-  const std::vector<int>& update(const double* tip_xy);
+  // The next sample, at time t, and its tips (2*ntips): which hold each tip holds (index
+  // into holds, -1: none). Without t, holding_since() is NaN.
+  const std::vector<int>& update(double t, const double* tip_xy);
+  const std::vector<int>& update(const double* tip_xy) { return update(kNoTime, tip_xy); }
   const std::vector<int>& held() const { return held_; }
   int support() const;  // limbs holding at the last sample
+  // Time of the first sample of the holding interval tip k is in (NaN: holds nothing).
+  double holding_since(int k) const { return since_[static_cast<std::size_t>(k)]; }
 
 private:
+  static constexpr double kNoTime = std::numeric_limits<double>::quiet_NaN();
   const std::vector<HoldPoint>& holds_;
   double r_grasp2_, r_release2_;
   std::vector<int> held_;
+  std::vector<double> since_;
 };
+
+// Whether the run finishes at sample time t by the finish-hold rule (options.finish_holds):
+// a tip of finish_limbs has held a finish hold since `holding_since` long enough for a grasp,
+// counting the sample's period dt (as climb_metrics counts a grasp's end). The closed loop
+// stops there; climb_metrics then finds that grasp and its start as the climb time.
+bool finish_reached(const HoldingTracker& tracker, const MetricsOptions& options, double t, double dt);
 
 ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
                            const std::vector<HoldPoint>& holds, int ntips,
