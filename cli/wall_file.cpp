@@ -540,28 +540,31 @@ std::string write_wall(const Wall& wall) {
         std::string id, x, y, s, limbs, label;
     };
     std::vector<Cells> rows;
-    std::size_t wid = 0, wx = 0, wy = 0, ws = 0, wl = 0;
+    std::size_t wid = 0, wx = 0, wy = 0, ws = 0;
     for (const Hold& h : wall.holds) {
         Cells c{std::to_string(h.id) + ",", format_number(h.x) + ",", format_number(h.y) + ",",
-                format_number(h.stability), "", ""};
+                format_number(h.stability), "", h.label.empty() ? "" : "label: " + yaml_string(h.label)};
         if (h.limb_mask != kAllLimbs) {
             for (int k = 0; k < kMaxLimbs; ++k) {
                 if (h.limb_mask & (1u << k)) c.limbs += (c.limbs.empty() ? "" : ", ") + std::to_string(k);
             }
             c.limbs = ", limbs: [" + c.limbs + "]";
         }
-        if (!h.label.empty()) c.label = " label: " + yaml_string(h.label);
         wid = std::max(wid, c.id.size()), wx = std::max(wx, c.x.size());
-        wy = std::max(wy, c.y.size()), ws = std::max(ws, c.s.size()), wl = std::max(wl, c.limbs.size());
+        wy = std::max(wy, c.y.size()), ws = std::max(ws, c.s.size());
         rows.push_back(std::move(c));
     }
-    out += "holds:\n";
+    std::vector<std::string> lines;
+    std::size_t label_column = 0;  // labels, last, aligned among themselves
     for (const Cells& c : rows) {
-        // Trailing optional keys padded only when something follows them.
-        std::string tail = c.limbs;
-        if (!c.label.empty()) tail = pad(tail + ",", wl + 1) + c.label;
-        out += "  - {id: " + pad(c.id, wid) + " x: " + pad(c.x, wx) + " y: " + pad(c.y, wy) + " stability: " +
-               (tail.empty() ? c.s : pad(c.s, ws) + tail) + "}\n";
+        lines.push_back("  - {id: " + pad(c.id, wid) + " x: " + pad(c.x, wx) + " y: " + pad(c.y, wy) +
+                        " stability: " + (c.limbs.empty() ? c.s : pad(c.s, ws) + c.limbs));
+        if (!c.label.empty()) label_column = std::max(label_column, lines.back().size() + 2);
+    }
+    out += "holds:\n";
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (!rows[i].label.empty()) lines[i] = pad(lines[i] + ",", label_column) + rows[i].label;
+        out += lines[i] + "}\n";
     }
     return out;
 }

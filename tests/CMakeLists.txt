@@ -44,9 +44,13 @@ if(NOT CLIMB_SANITIZE)
   gtest_discover_tests(climb_alloc_tests DISCOVERY_TIMEOUT 60)
 endif()
 
-# Wall files, wall families and `climb walls`.
-add_executable(climb_wall_tests test_wall_file.cpp test_wall_families.cpp)
-target_compile_definitions(climb_wall_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Wall files, wall families and `climb walls` (the MoonBoard importer too: its real-data
+# test reads the dataset from CLIMB_MOONBOARD_DATA and is skipped, saying so, without it).
+set(CLIMB_MOONBOARD_DATA "/work/shared/datasets/moonboard" CACHE PATH
+    "Folder of holds_moonboard2016.csv and problems_moonboard2016.csv (the importer's real-data test)")
+add_executable(climb_wall_tests test_wall_file.cpp test_wall_families.cpp test_moonboard_import.cpp)
+target_compile_definitions(climb_wall_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           CLIMB_MOONBOARD_DATA="${CLIMB_MOONBOARD_DATA}")
 target_link_libraries(climb_wall_tests PRIVATE climb_walls GTest::gtest GTest::gtest_main)
 gtest_discover_tests(climb_wall_tests DISCOVERY_TIMEOUT 60)
 

@@ -95,7 +95,14 @@ const BrokenCase kBrokenCases[] = {
         BrokenCase{"limbs_bad.yaml", 7, "holds[0].limbs[1]", "unknown limb 32"},
         BrokenCase{"generator_scalar.yaml", 6, "generator", "expected a map"},
         BrokenCase{"syntax_error.yaml", 8, "<yaml>", "end of map flow not found"},
-        BrokenCase{"empty.yaml", 1, "<root>", "empty file"}};
+        BrokenCase{"empty.yaml", 1, "<root>", "empty file"},
+        BrokenCase{"finish_unknown_hold.yaml", 6, "finish[1]", "unknown hold 7 (no hold has this id)"},
+        BrokenCase{"finish_scalar.yaml", 6, "finish", "expected a list of hold ids"},
+        BrokenCase{"finish_twice.yaml", 8, "finish[1]", "hold 1 listed twice"},
+        BrokenCase{"route_unknown_key.yaml", 5, "route.grdae", "unknown route key 'grdae' (did you mean 'grade'?)"},
+        BrokenCase{"route_no_problem_id.yaml", 4, "route.problem_id", "missing required key"},
+        BrokenCase{"route_grade_index.yaml", 6, "route.grade_index", "-4 must be >= 0"},
+        BrokenCase{"label_empty.yaml", 8, "holds[1].label", "must not be empty"}};
 
 INSTANTIATE_TEST_SUITE_P(EachCase, BrokenWall, ::testing::ValuesIn(kBrokenCases));
 
@@ -176,10 +183,19 @@ Wall tricky_wall() {
     w.sigma = 1.0 / 3.0;
     w.start = {{0, 7}, {1, 3}, {3, 2}};
     w.generator = "family: by_hand\nnote: \"a: b\"\nparams: {a: 1, b: [1, 2]}";
-    w.holds = {{7, 0.85, 4.25, 1.0, kAllLimbs},
-               {3, -0.85, 0.0, 1e-300, 0x3u},
-               {2, -1.0 / 7.0, std::nextafter(1.0, 2.0), 0.123456789012345678, 0x8u},
-               {-4, 5e-324, 2.0 / 3.0, 0.5, 0x80000001u}};
+    w.holds = {{7, 0.85, 4.25, 1.0, kAllLimbs, "top: #1"},
+               {3, -0.85, 0.0, 1e-300, 0x3u, ""},
+               {2, -1.0 / 7.0, std::nextafter(1.0, 2.0), 0.123456789012345678, 0x8u, "null"},
+               {-4, 5e-324, 2.0 / 3.0, 0.5, 0x80000001u, ""}};
+    w.finish = {7, -4};
+    Route r;
+    r.board = "MoonBoard 2016";
+    r.problem_id = 35590;
+    r.name = "Coax me, you bast***";
+    r.setter = "\"quoted\" setter: yes";
+    r.grade = "6B+";
+    r.grade_index = 4;
+    w.route = r;
     return w;
 }
 
@@ -199,6 +215,10 @@ TEST(WallFile, RoundTripsExactly) {
     EXPECT_EQ(back.holds[3].limb_mask, 0x80000001u);
     EXPECT_EQ(back.description, tricky_wall().description);
     EXPECT_EQ(back.name, tricky_wall().name);
+    EXPECT_EQ(back.route, tricky_wall().route);
+    EXPECT_EQ(back.finish, (std::vector<int>{7, -4}));
+    EXPECT_EQ(back.holds[2].label, "null") << "a label that YAML would read as null stays a string";
+    EXPECT_EQ(back.holds[0].label, "top: #1");
     EXPECT_EQ(write_wall(back), text) << "the canonical form is a fixed point";
     // Every-limb holds carry no limbs key, the others list theirs.
     EXPECT_NE(text.find("limbs: [0, 1]}"), std::string::npos) << text;
@@ -225,8 +245,8 @@ TEST(WallHash, IgnoresLayoutCommentsAndProvenance) {
         "# a comment\nholds:\n  - id: 0   # first\n    x: 0\n    y: 0.00\n    stability: 8e-1\n"
         "  - {stability: 0.50, limbs: [1, 0], id: 1, y: .3, x: 3.0e-1}\n"
         "start:\n  2: 0\n  0: 1\nsigma: 1.0e2\ngoal_height: 3\nheight: 4.20\nwidth: 1.6\nname: h\n",
-        // provenance and names are not content
-        base + "description: other words\ngenerator: {family: by_hand}\n",
+        // provenance and names are not content, nor a route's metadata or hold labels
+        base + "description: other words\ngenerator: {family: by_hand}\nroute: {problem_id: 7, grade: 6C}\n",
     };
     for (const std::string& text : same) EXPECT_EQ(wall_hash(parse_wall(text, "b.yaml")), hash) << text;
     const Wall renamed = [&] {
@@ -235,6 +255,9 @@ TEST(WallHash, IgnoresLayoutCommentsAndProvenance) {
         return w;
     }();
     EXPECT_EQ(wall_hash(renamed), hash);
+    Wall labelled = parse_wall(base, "a.yaml");
+    labelled.holds[0].label = "E6";
+    EXPECT_EQ(wall_hash(labelled), hash);
     // -0 and 0 compare equal, so they are one wall.
     std::string negative_zero = base;
     negative_zero.replace(negative_zero.find("x: 0.0"), 6, "x: -0.0");
@@ -264,6 +287,8 @@ TEST(WallHash, ChangesWithEveryContentChange) {
     change("hold mask", [](Wall& c) { c.holds[1].limb_mask = 0x1u; });
     change("hold order", [](Wall& c) { std::swap(c.holds[0], c.holds[1]); });
     change("hold removed", [](Wall& c) { c.holds.pop_back(); });
+    change("finish hold", [](Wall& c) { c.finish = {7}; });
+    change("no finish", [](Wall& c) { c.finish.clear(); });
     std::set<std::string> hashes = {hash};
     for (const auto& [what, c] : changed) {
         const std::string h = wall_hash(c);

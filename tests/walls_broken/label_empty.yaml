@@ -1,0 +1,8 @@
+# broken: an empty hold label
+name: bad_label
+width: 1.6
+height: 4.2
+goal_height: 3.0
+holds:
+  - {id: 0, x: 0.0, y: 0.0, stability: 0.8, label: C5}
+  - {id: 1, x: 0.3, y: 0.0, stability: 0.8, label: ""}
