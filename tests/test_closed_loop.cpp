@@ -4,12 +4,14 @@
 // that cannot solve is reported per update and the run still ends cleanly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
 
 #include "climbmpc/model.h"
 #include "solver/closed_loop.h"
+#include "solver/limbs.h"
 #include "solver/metrics.h"
 #include "solver/start_pose.h"
 #include "reference_scenario.h"
@@ -200,4 +202,49 @@ TEST(ClimbOptions, PerLimbWeightsTakeTheMostSpecificValue) {
     EXPECT_EQ(o.sh(*m, 3), o.Sh);
     o.Smf_limbs.per_limb = {1, 2};  // not one per limb
     EXPECT_THROW(climb::solver::climb(*m, grid_wall(), o), std::invalid_argument);
+}
+
+// The MoonBoard rule in the loop: a wall whose finish hold is within a hand's reach above
+// its start hold ends "climbed" when a hand has grasped it, at that grasp's start, and
+// the loop stops there. goal_height is below the start waist: without finish holds the
+// run would be climbed at t = 0, so the finish rule, not the goal, decides.
+TEST(ClosedLoop, AHandOnAFinishHoldEndsTheClimbAtThatGrasp) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    // Feet-only holds under the feet, a hold under each hand 0.16 m below the nominal
+    // hands (so the arms have reach left), the finish hold 0.1 m above them, between.
+    const std::vector<WallHold> wall = {{0, -0.16, 0.03, 0.8, 12u}, {1, 0.16, 0.03, 0.8, 12u},
+                                        {2, -0.21, 1.6, 0.8, 15u},  {3, 0.21, 1.6, 0.8, 15u},
+                                        {4, 0.0, 1.7, 1.0, 15u}};
+    ClimbOptions o;
+    o.dt_ctrl = 0.05;
+    o.time_limit = 5.0;
+    o.goal_height = 0.5;
+    o.start_holds = {3, 2, 1, 0};  // right hand, left hand, right foot, left foot
+    o.finish_holds = {4};
+    const ClimbResult r = climb::solver::climb(*m, wall, o);
+    ASSERT_EQ(r.status, "climbed") << "best height " << r.metrics.best_height;
+    ASSERT_TRUE(r.metrics.climbed);
+    // The climb time is the start of the first grasp of hold 4 by a hand.
+    double first = HUGE_VAL;
+    for (const Grasp& g : r.metrics.grasps)
+        if (g.hold == 4 && !is_foot(*m, g.limb)) first = std::min(first, g.start);
+    ASSERT_TRUE(std::isfinite(first)) << "no hand grasped the finish hold";
+    EXPECT_EQ(r.metrics.climb_time, first);
+    EXPECT_GT(r.metrics.climb_time, 0.0);
+    // Stopped as soon as the grasp counted: t_grasp_min after its start (one period short,
+    // the last sample's period counts).
+    const double stop = (r.updates) * o.dt_ctrl;
+    EXPECT_NEAR(stop, first + o.metrics.t_grasp_min - o.dt_ctrl, 1e-9);
+
+    // Without finish holds the waist, already above goal_height, ends it at once.
+    o.finish_holds.clear();
+    const ClimbResult by_goal = climb::solver::climb(*m, wall, o);
+    EXPECT_EQ(by_goal.status, "climbed");
+    EXPECT_EQ(by_goal.metrics.climb_time, 0.0);
+    EXPECT_EQ(by_goal.updates, 0);
+
+    // A finish hold no hand may use is refused.
+    o.finish_holds = {0};
+    EXPECT_THROW(climb::solver::climb(*m, wall, o), std::invalid_argument);
 }

@@ -304,6 +304,70 @@ TEST(ClimbMetrics, ClimbTimeIsTheFirstCrossing) {
   EXPECT_FALSE(no_goal.climbed);
 }
 
+// The MoonBoard rule: a hand's grasp of a finish hold ends the climb at its start; a
+// foot's grasp, a hand's touch, a hand on another hold and the waist at goal_height do not.
+TEST(ClimbMetrics, FinishHoldGraspedByAHandClimbsAtTheGraspsStart) {
+  const HoldPoint low{0, 0.0, 0.0}, finish{5, 0.0, 1.0}, other{6, 0.5, 1.0};
+  const std::vector<HoldPoint> holds{low, finish, other};
+  // Tip 0 (a hand) touches the finish hold at samples 20..24 (0.05 s < t_grasp_min), sits
+  // on `other` 30..59, grasps the finish hold from sample 70; tip 1 (a foot) grasps it
+  // from sample 10. The waist passes goal_height at sample 5.
+  const auto s = history(100, 2, [&](int i, int k) {
+    if (k == 1) return i >= 10 ? at(finish) : at(low);
+    if (i >= 20 && i < 25) return at(finish);
+    if (i >= 30 && i < 60) return at(other);
+    if (i >= 70) return std::pair<double, double>{finish.x + 0.02, finish.y};
+    return at(low);
+  }, [](int i) { return 0.1 * i; });
+  MetricsOptions o;
+  o.goal_height = 0.5;
+  o.finish_holds = {1};     // index of `finish`
+  o.finish_limbs = 1u << 0;  // tip 0 is the only hand
+  const ClimbMetrics m = climb_metrics(s, holds, 2, o);
+  EXPECT_TRUE(m.climbed);
+  EXPECT_NEAR(m.climb_time, 70 * kDt, 1e-12);
+
+  o.finish_limbs = 0x3u;  // the foot counted too: its grasp from sample 10
+  EXPECT_NEAR(climb_metrics(s, holds, 2, o).climb_time, 10 * kDt, 1e-12);
+
+  o.finish_limbs = 1u << 0;
+  o.finish_holds = {2};  // `other`: grasped from sample 30
+  EXPECT_NEAR(climb_metrics(s, holds, 2, o).climb_time, 30 * kDt, 1e-12);
+
+  o.finish_holds = {0};  // the hand left `low` for good at 70 but held it from 0
+  EXPECT_NEAR(climb_metrics(s, holds, 2, o).climb_time, 0.0, 1e-12);
+
+  // Only samples up to 69: no hand ever grasped the finish hold, goal_height or not.
+  o.finish_holds = {1};
+  const ClimbMetrics early = climb_metrics(std::vector<ClimbSample>(s.begin(), s.begin() + 70), holds, 2, o);
+  EXPECT_FALSE(early.climbed);
+  EXPECT_TRUE(std::isnan(early.climb_time));
+
+  o.finish_holds = {3};
+  EXPECT_THROW(climb_metrics(s, holds, 2, o), std::invalid_argument);
+}
+
+// What the closed loop asks at each update: has a hand held a finish hold long enough?
+TEST(ClimbMetrics, FinishReachedOnceTheGraspLastsTGraspMin) {
+  const std::vector<HoldPoint> holds{{0, 0.0, 0.0}, {1, 0.0, 1.0}};
+  MetricsOptions o;
+  o.finish_holds = {1};
+  climb::solver::HoldingTracker tracker(holds, 1, o);
+  const double on[] = {0.0, 1.0}, off[] = {0.0, 0.0};
+  tracker.update(0.0, off);
+  EXPECT_FALSE(climb::solver::finish_reached(tracker, o, 0.0, kDt));
+  int reached_at = -1;
+  for (int i = 1; i < 30 && reached_at < 0; ++i) {
+    tracker.update(i * kDt, on);
+    if (climb::solver::finish_reached(tracker, o, i * kDt, kDt)) reached_at = i;
+  }
+  // Held from sample 1; samples 1..10 span 0.1 s with the last one's period.
+  EXPECT_EQ(reached_at, 10);
+  EXPECT_NEAR(tracker.holding_since(0), kDt, 1e-12);
+  o.finish_limbs = 0;  // a foot's grasp does not finish
+  EXPECT_FALSE(climb::solver::finish_reached(tracker, o, 10 * kDt, kDt));
+}
+
 TEST(ClimbMetrics, EmptyAndSingleSampleHistoriesAreDefined) {
   const std::vector<HoldPoint> holds{{0, 0.0, 0.0}, {1, 1.0, 0.0}};
   MetricsOptions o;
