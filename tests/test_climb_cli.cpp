@@ -119,7 +119,8 @@ std::vector<std::string> untimed(const std::string& runs) {
 // The key columns the issue fixes, by name, all present in the documented schema.
 TEST(ClimbCli, RunsCsvHasTheDocumentedKeyColumns) {
     const std::vector<std::string> cols = climb::cli::runs_columns();
-    for (const char* key : {"run_id", "wall", "wall_hash", "robot", "solver", "solver_version", "integrator", "seed",
+    for (const char* key : {"run_id", "wall", "wall_hash", "grade", "grade_index", "problem_id", "robot", "solver",
+                            "solver_version", "integrator", "seed",
                             "climbed", "climb_time_s", "best_height_m", "n_grasps", "solve_ms_mean", "solve_ms_median",
                             "solve_ms_p95", "solve_ms_max", "rt_factor", "release", "support_min", "support_ge3_frac",
                             "downward_regrasps", "status", "error"})
@@ -325,6 +326,24 @@ TEST(ClimbCli, BadSweepFilesAndParametersAreBadInput) {
     EXPECT_NE(r.err.find("v_ref"), std::string::npos) << r.err;
     EXPECT_EQ(run_climb_binary("run --wall " + quote(wall("grid")) + " --set speed=1 --out " + quote(dir + "/out"), dir).code, 2);
     EXPECT_FALSE(fs::exists(dir + "/out/runs.csv"));
+}
+
+// A MoonBoard route's row carries its grade and problem id (a wall without a route: empty).
+// Two seconds of it: the columns are the point, not the climb.
+TEST(ClimbCli, RunsCsvCarriesTheRoutesGradeAndProblemId) {
+    const std::string dir = scratch("route_columns");
+    std::ofstream(dir + "/sweep.yaml") << "walls: [" << wall("moonboard_29901") << ", " << wall("too_sparse")
+                                       << "]\nsolvers: [rti]\nparameters: {dt_ctrl: 0.1, time_limit: 1}\n";
+    const Result r = run_climb_binary("sweep " + quote(dir + "/sweep.yaml") + " -j 1 --out " + quote(dir + "/out"), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto runs = rows_of(dir + "/out/runs.csv");
+    ASSERT_EQ(runs.size(), 2u);
+    EXPECT_EQ(runs[0].at("wall"), "moonboard_29901");
+    EXPECT_EQ(runs[0].at("grade"), "6C");
+    EXPECT_EQ(runs[0].at("grade_index"), "5");
+    EXPECT_EQ(runs[0].at("problem_id"), "29901");
+    EXPECT_EQ(runs[0].at("status"), "not_climbed");
+    for (const char* c : {"grade", "grade_index", "problem_id"}) EXPECT_EQ(runs[1].at(c), "") << c;
 }
 
 // The wall too sparse to climb: a failure within its time limit, not a hang or an error.
