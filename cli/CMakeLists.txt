@@ -40,6 +40,9 @@ add_library(climb_cli STATIC
   parameters.cpp
   run_spec.cpp
   run_climb.cpp
+  plan_wall.cpp
+  plan_command.cpp
+  plan_cache.cpp
   start_check.cpp
   sweep_file.cpp
   results.cpp

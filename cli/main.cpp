@@ -18,6 +18,7 @@
 #include "build_info.h"
 #include "cli/meta.h"
 #include "cli/parameters.h"
+#include "cli/plan_command.h"
 #include "cli/render/render_command.h"
 #include "cli/render/render_run.h"
 #include "cli/results.h"
@@ -329,6 +330,7 @@ int main(int argc, char** argv) {
         if (!m) throw std::invalid_argument("unknown robot '" + robot + "' (climb robots)");
         return start_issues(w, *m, climb::solver::ClimbOptions{}.start_tolerance);
     });
+    add_plan_command(app, &exit_code);
     climb::render::add_render_command(app, &exit_code);
     climb::reports::add_report_commands(app, &exit_code);
     app.footer("exit codes: 0 every run done (climbed or not), 2 bad input, 3 some runs errored, 130 interrupted;\n  compare: 0 no regression, 1 a regression, 2 bad input");

@@ -82,7 +82,8 @@ const std::vector<std::string> kResultFiles = {"runs.csv", "grasps.csv", "meta.j
 std::vector<std::string> runs_columns() {
     std::vector<std::string> c = {"run_id", "wall", "wall_file", "wall_hash", "robot", "solver", "solver_version", "integrator"};
     for (const ParameterInfo& p : parameters()) c.push_back(p.name);
-    for (const char* name : {"seed", "repeat", "climbed", "climb_time_s", "best_height_m", "n_grasps", "limbs",
+    for (const char* name : {"seed", "repeat", "climbed", "climb_time_s", "best_height_m", "plannable",
+                             "planned_moves", "n_grasps", "limbs",
                              "hold_sequences", "support_min", "support_ge2_frac", "support_ge3_frac", "downward_regrasps",
                              "max_limbs_in_flight", "lost_support_s", "start_residuals_m", "start_off_holds", "floor_depth_m",
                              "floor_plan_depth_m", "floor_violation_s", "updates", "solver_failures", "first_failure", "iterations_mean",
@@ -120,7 +121,9 @@ std::vector<std::string> runs_row(const RunRecord& r) {
         residuals += (k ? ";" : "") + num(std::round(r.result.start_residuals[k] * 1e4) / 1e4);
     const std::vector<std::string> rest = {
         std::to_string(s.seed), std::to_string(s.repeat), m.climbed ? "true" : "false",
-        m.climbed ? time_num(m.climb_time) : "", ran ? num(m.best_height) : "", ran ? std::to_string(m.grasps.size()) : "",
+        m.climbed ? time_num(m.climb_time) : "", ran ? num(m.best_height) : "",
+        r.plan.verdict == "climbable" ? "true" : r.plan.verdict == "unclimbable" ? "false" : "",
+        r.plan.moves >= 0 ? std::to_string(r.plan.moves) : "", ran ? std::to_string(m.grasps.size()) : "",
         limbs, sequences, ran ? std::to_string(m.support_min) : "", ran ? num(m.share_support_ge2) : "",
         ran ? num(m.share_support_ge3) : "", ran ? std::to_string(m.downward_regrasps) : "",
         ran ? std::to_string(m.max_limbs_in_flight) : "", time_num(r.result.lost_support_time), residuals,

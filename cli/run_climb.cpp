@@ -20,10 +20,12 @@ std::vector<WallHold> solver_wall(const climb::walls::Wall& wall) {
 }
 
 
-RunRecord run_climb(const RunSpec& spec) {
-    const auto begin = std::chrono::steady_clock::now();
+RunRecord run_climb(const RunSpec& spec, PlanCache* plans) {
     RunRecord rec;
     rec.spec = spec;
+    // Before the climb, outside run_s (the yardstick is the wall's, not the run's).
+    rec.plan = plans ? plans->get(spec) : plan_cell(spec);
+    const auto begin = std::chrono::steady_clock::now();
     rec.parameter_values.assign(parameters().size(), "");
     try {
         const climb_model* m = climb_model_find(spec.robot.c_str());

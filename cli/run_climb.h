@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/parameters.h"
+#include "cli/plan_cache.h"
 #include "cli/run_spec.h"
 #include "solver/closed_loop.h"
 
@@ -25,9 +26,12 @@ struct RunRecord {
     std::string error;   // why, for "error"
     std::string first_failure;  // the first failed update's status (the loop kept the last plan), if any
     double run_seconds = 0.0;  // wall-clock time of the whole run
+    PlanCell plan;             // the reachability planner's verdict on the run's wall and robot
 };
 
-RunRecord run_climb(const RunSpec& spec);
+// `plans`: where the planner's verdict of the run's wall and robot is computed
+// once (a sweep's cache, shared by its threads); null: planned for this run.
+RunRecord run_climb(const RunSpec& spec, PlanCache* plans = nullptr);
 
 // The solver core's walls (indices in the wall's hold order) and start holds.
 std::vector<climb::solver::WallHold> solver_wall(const climb::walls::Wall& wall);

@@ -28,11 +28,13 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, int jobs, ResultsFolder&
     std::condition_variable ready;
     std::vector<std::optional<RunRecord>> slots(n);
     std::vector<char> dropped(n, 0);  // never started: interrupted
+    // The planner's verdict once per wall and robot, shared by the workers.
+    PlanCache plans;
     climb::common::ThreadPool pool(jobs, [&] { return !stop.load(); });
     for (int i = 0; i < n; ++i)
         pool.submit(
             [&, i] {
-                RunRecord rec = run_climb(*todo[i]);
+                RunRecord rec = run_climb(*todo[i], &plans);
                 std::lock_guard<std::mutex> lock(mu);
                 slots[i] = std::move(rec);
                 ready.notify_all();

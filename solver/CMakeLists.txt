@@ -15,6 +15,8 @@ add_library(climb_solver STATIC
   start_pose.cpp
   release/registry.cpp
   release/arbitrated.cpp
+  planner/stance_ik.cpp
+  planner/reachability.cpp
   metrics.cpp
   nlopt_optimizer.cpp)
 target_include_directories(climb_solver PUBLIC ${PROJECT_SOURCE_DIR})

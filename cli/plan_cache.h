@@ -1,0 +1,38 @@
+// The reachability planner's verdict per (wall hash, robot), computed once per
+// sweep: every run of a sweep carries it in runs.csv (`plannable`,
+// `planned_moves`), so "climbed / plannable" is one division. Thread-safe: the
+// first run of a wall and robot plans it, runs of the same pair on other threads
+// wait for that plan; the plan is deterministic, so the columns are the same
+// whatever the number of threads.
+#pragma once
+
+#include <future>
+#include <map>
+#include <mutex>
+#include <string>
+#include <utility>
+
+#include "cli/run_spec.h"
+
+namespace climb::cli {
+
+struct PlanCell {
+    std::string verdict;  // "climbable", "unclimbable", "search_limit"; empty: not computed (an error)
+    int moves = -1;       // the fewest moves when climbable, else -1
+};
+
+// The plan of a run's wall and robot (plan_wall; the wall's start and goal, the
+// default r_grasp and reach). Never throws: a wall or robot the planner refuses
+// gives an empty verdict (the run itself reports the error).
+PlanCell plan_cell(const RunSpec& spec);
+
+class PlanCache {
+public:
+    PlanCell get(const RunSpec& spec);
+
+private:
+    std::mutex mu_;
+    std::map<std::pair<std::string, std::string>, std::shared_future<PlanCell>> plans_;
+};
+
+}  // namespace climb::cli

@@ -1,0 +1,37 @@
+#include "cli/plan_wall.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "cli/run_climb.h"
+#include "cli/start_check.h"
+#include "solver/climb_options.h"
+
+namespace climb::cli {
+
+using namespace climb::solver::planner;
+
+PlanOptions plan_options(const climb::walls::Wall& wall, const climb_model& m, const std::vector<int>& finish) {
+    const climb::solver::ClimbOptions defaults;
+    PlanOptions o;
+    o.goal_height = wall.goal_height;
+    o.start = wall_start_holds(wall, m);
+    o.r_grasp = defaults.metrics.r_grasp;
+    o.reach_fraction = defaults.reach_fraction;
+    o.floor_y = defaults.bounds.floor_y;  // the floor y = 0 (walls/README.md); side edges are off by default
+    o.floor_tolerance = defaults.floor_tolerance;
+    for (int id : finish) {
+        int index = -1;
+        for (std::size_t i = 0; i < wall.holds.size(); ++i)
+            if (wall.holds[i].id == id) index = static_cast<int>(i);
+        if (index < 0) throw std::invalid_argument("finish hold " + std::to_string(id) + " is not on wall '" + wall.name + "'");
+        o.finish.push_back(index);
+    }
+    return o;
+}
+
+PlanResult plan_wall(const climb::walls::Wall& wall, const climb_model& m, const std::vector<int>& finish) {
+    return plan(m, solver_wall(wall), plan_options(wall, m, finish));
+}
+
+}  // namespace climb::cli
