@@ -376,10 +376,11 @@ PlanResult Search::run() {
         // bound the waist to min over limbs of hold y + path + r_grasp).
         double bound = HUGE_VAL;
         for (int k = 0; k < nt_; ++k) bound = std::min(bound, wall_[n.holds[k]].y + body_.to_waist[k] + o_.r_grasp);
-        if (bound > res.highest_waist || (o_.finish.empty() && bound >= o_.goal_height)) {
+        {
             std::vector<double> x = n.x;
             set_targets(n.holds);
             const double y = std::max(n.x[wy_], ik_.raise_waist(targets_.data(), x));
+            n.x = x;
             if (y > res.highest_waist) {
                 res.highest_waist = y;
                 res.highest_stance = ids(n.holds);
