@@ -87,3 +87,9 @@ target_compile_definitions(climb_reports_tests PRIVATE CLIMB_SOURCE_DIR="${PROJE
 target_link_libraries(climb_reports_tests PRIVATE climb_reports LibXml2::LibXml2 GTest::gtest GTest::gtest_main)
 add_dependencies(climb_reports_tests climb)
 gtest_discover_tests(climb_reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The reachability planner: hand-made walls with known answers, and bundled walls.
+add_executable(climb_planner_tests test_planner.cpp)
+target_compile_definitions(climb_planner_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(climb_planner_tests PRIVATE climb_cli GTest::gtest GTest::gtest_main Threads::Threads)
+gtest_discover_tests(climb_planner_tests DISCOVERY_TIMEOUT 60)

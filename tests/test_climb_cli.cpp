@@ -147,6 +147,9 @@ TEST(ClimbCli, RunClimbsTheGridWall) {
     EXPECT_EQ(row.at("support_min"), "3");
     EXPECT_EQ(row.at("downward_regrasps"), "0");
     EXPECT_EQ(row.at("error"), "");
+    // The reachability planner's yardstick for the wall and robot.
+    EXPECT_EQ(row.at("plannable"), "true");
+    EXPECT_TRUE(is_number(row.at("planned_moves")));
     // Its grasps, per-update solve times and trace.
     const auto grasps = rows_of(dir + "/out/grasps.csv");
     EXPECT_EQ(std::to_string(grasps.size()), row.at("n_grasps"));
@@ -161,6 +164,18 @@ TEST(ClimbCli, RunClimbsTheGridWall) {
     const nlohmann::json meta = nlohmann::json::parse(slurp(dir + "/out/meta.json"));
     for (const char* k : {"climbmpc_version", "git_revision", "compiler", "cxx_flags", "cpu", "start_time", "end_time"})
         EXPECT_TRUE(meta.contains(k)) << k;
+}
+
+TEST(ClimbCli, PlanPrintsTheVerdictAndExitsZeroEitherWay) {
+    const std::string dir = scratch("plan");
+    const Result ok = run_climb_binary("plan " + quote(wall("ladder")) + " " + quote(wall("too_sparse")), dir);
+    ASSERT_EQ(ok.code, 0) << ok.err;
+    EXPECT_NE(ok.out.find("climbable in"), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("unclimbable"), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("right_foot"), std::string::npos) << "limb names in the sequence";
+    EXPECT_NE(ok.out.find("highest waist"), std::string::npos) << ok.out;
+    EXPECT_EQ(run_climb_binary("plan " + quote(dir + "/no_such_wall.yaml"), dir).code, 2);
+    EXPECT_EQ(run_climb_binary("plan " + quote(wall("ladder")) + " --robot no_such_robot", dir).code, 2);
 }
 
 TEST(ClimbCli, SweepCsvParsesWithTypedColumns) {
@@ -182,6 +197,8 @@ TEST(ClimbCli, SweepCsvParsesWithTypedColumns) {
                               "solve_ms_median", "solve_ms_p95", "solve_ms_max", "rt_factor", "dt_ctrl", "seed"})
             EXPECT_TRUE(is_number(row.at(c))) << c << " = '" << row.at(c) << "'";
         EXPECT_EQ(row.at("dt_ctrl"), "0.05");
+        EXPECT_TRUE(row.at("plannable") == "true" || row.at("plannable") == "false" || row.at("plannable").empty());
+        EXPECT_EQ(row.at("planned_moves").empty(), row.at("plannable") != "true");
         EXPECT_EQ(row.at("wall_hash").size(), 16u);
         EXPECT_NE(row.at("status"), "error") << row.at("error");
     }

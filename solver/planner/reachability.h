@@ -33,7 +33,7 @@ const char* verdict_name(Verdict v);  // "climbable", "unclimbable", "search_lim
 struct PlanMove {
     int limb;       // tip index
     int from, to;   // hold ids (WallHold::id)
-    double waist_y; // m: the waist of the pose the move ends in
+    double waist_y; // m: the highest waist found for the stance the move ends in
 };
 
 struct PlanResult {

@@ -151,7 +151,7 @@ double StanceIk::raise_waist(const double* targets, std::vector<double>& x) {
         return -at[wy] + mu * residual(targets, all.data(), r1, 0.0, at, rr, JJ);
     };
     double f = F(x, &r, &Jr), damping = 1e-3;
-    for (int it = 0; it < o_.max_iterations && damping < 1e8; ++it) {
+    for (int it = 0; it < o_.raise_iterations && damping < 1e8; ++it) {
         const Eigen::Map<const Mat> A(Jr.data(), rows, nq_);
         const Eigen::Map<const Vec> rv(r.data(), rows);
         Mat& H = H_;

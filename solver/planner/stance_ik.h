@@ -24,6 +24,7 @@ struct StanceIkOptions {
     double pull = 1e-3;             // weight of |phi - phi_nominal|^2 (tips: 1 per m^2)
     double lift = 1e3;              // weight of the squared depth below the floor
     int max_iterations = 200;
+    int raise_iterations = 60;      // the waist raise: a lower bound of the highest waist at every step
 };
 
 // Scratch for the solvers (sized once per robot: no allocation per solve).

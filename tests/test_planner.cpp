@@ -1,0 +1,158 @@
+// The reachability planner (solver/planner/, cli/plan_wall.*, cli/plan_cache.*):
+// walls whose answer is known by hand, and the bundled walls it must solve or refuse.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/plan_cache.h"
+#include "cli/plan_wall.h"
+#include "cli/run_climb.h"
+#include "cli/wall_file.h"
+#include "climbmpc/model.h"
+#include "solver/planner/reachability.h"
+
+namespace {
+
+using namespace climb::solver::planner;
+using climb::solver::WallHold;
+
+const climb_model& patent10() { return *climb_model_find("patent10"); }
+
+climb::walls::Wall bundled(const std::string& name) {
+    return climb::walls::load_wall(std::string(CLIMB_SOURCE_DIR) + "/walls/" + name + ".yaml");
+}
+
+// Limb masks of patent10: 0 right hand, 1 left hand, 2 right foot, 3 left foot.
+constexpr unsigned RH = 1, LH = 2, RF = 4, LF = 8;
+
+// Each limb has holds of its own (masks): the hands one each at 1.7 m, the feet
+// a rung every `rung` metres from the floor (`rungs` of them each). The waist
+// stays within 0.95 m (pelvis 0.1 + leg 0.8 + r_grasp) of a foot's hold, and a
+// foot may only take a hold below the waist.
+std::vector<WallHold> foot_rungs(double rung, int rungs) {
+    std::vector<WallHold> w = {{0, 0.2, 1.7, 0.8, RH}, {1, -0.2, 1.7, 0.8, LH}};
+    for (int i = 0; i < rungs; ++i) {
+        w.push_back({10 + 2 * i, 0.15, rung * i, 0.8, RF});
+        w.push_back({11 + 2 * i, -0.15, rung * i, 0.8, LF});
+    }
+    return w;
+}
+
+PlanOptions from_start(double goal) {
+    PlanOptions o;
+    o.goal_height = goal;
+    o.start = {0, 1, 2, 3};  // indices: the hands, then both feet on the floor rung
+    return o;
+}
+
+}  // namespace
+
+// Rungs 0, 0.6, 1.2 m, goal 1.6 m: the goal needs both feet above 1.6 - 0.95 m, so on
+// the 1.2 m rung; a foot cannot skip the 0.6 m rung (1.2 m is above every waist the
+// other foot on the floor allows), so exactly two moves per foot, alternating.
+TEST(Planner, FootRungsNeedExactlyFourMoves) {
+    const std::vector<WallHold> wall = foot_rungs(0.6, 3);
+    const PlanResult r = plan(patent10(), wall, from_start(1.6));
+    ASSERT_EQ(r.verdict, Verdict::Climbable);
+    EXPECT_TRUE(r.start_feasible);
+    EXPECT_EQ(r.moves, 4);
+    ASSERT_EQ(r.sequence.size(), 4u);
+    for (const PlanMove& m : r.sequence) EXPECT_TRUE(m.limb == 2 || m.limb == 3) << "the hands have nowhere to go";
+    EXPECT_EQ(r.goal_stance, (std::vector<int>{0, 1, 14, 15}));
+    EXPECT_GE(r.highest_waist, 1.6);
+}
+
+// The feet's second rung 0.97 m up: just above 0.95 m, the highest the waist can be
+// while the other foot is on the floor, so no foot may take it. Refused.
+TEST(Planner, RefusesAGapJustBeyondTheWaist) {
+    std::vector<WallHold> wall = foot_rungs(0.97, 2);
+    const PlanResult r = plan(patent10(), wall, from_start(1.05));
+    EXPECT_TRUE(r.start_feasible);
+    EXPECT_EQ(r.verdict, Verdict::Unclimbable);
+    EXPECT_EQ(r.moves, -1);
+    EXPECT_TRUE(r.sequence.empty());
+    EXPECT_LT(r.highest_waist, 0.951);
+    // The same rung at 0.5 m: one move per foot.
+    wall = foot_rungs(0.5, 2);
+    const PlanResult near = plan(patent10(), wall, from_start(1.05));
+    ASSERT_EQ(near.verdict, Verdict::Climbable);
+    EXPECT_EQ(near.moves, 2);
+}
+
+// Finish holds: the goal is a hand on one of them, not the waist's height.
+TEST(Planner, FinishHoldIsAHandGoal) {
+    std::vector<WallHold> wall = foot_rungs(0.6, 3);
+    wall.push_back({99, 0.2, 1.75, 0.8, RH});
+    PlanOptions o = from_start(10.0);  // a waist goal out of reach: only the finish counts
+    o.finish = {static_cast<int>(wall.size()) - 1};
+    const PlanResult r = plan(patent10(), wall, o);
+    ASSERT_EQ(r.verdict, Verdict::Climbable);
+    ASSERT_FALSE(r.sequence.empty());
+    EXPECT_EQ(r.sequence.back().limb, 0);
+    EXPECT_EQ(r.sequence.back().to, 99);
+    // A foot on a finish hold does not finish.
+    o.finish = {4};  // the right foot's 0.6 m rung (index 4: id 12)
+    EXPECT_EQ(plan(patent10(), wall, o).verdict, Verdict::Unclimbable);
+}
+
+TEST(Planner, LadderWallIsClimbable) {
+    const climb::walls::Wall w = bundled("ladder");
+    const PlanResult r = climb::cli::plan_wall(w, patent10());
+    ASSERT_EQ(r.verdict, Verdict::Climbable);
+    EXPECT_GT(r.moves, 0);
+    ASSERT_EQ(static_cast<int>(r.sequence.size()), r.moves);
+    for (const PlanMove& m : r.sequence) {
+        EXPECT_GT(w.find_hold(m.to)->y, w.find_hold(m.from)->y) << "upward only";
+        EXPECT_TRUE(m.limb >= 0 && m.limb < 4);
+    }
+    EXPECT_GE(r.highest_waist, w.goal_height);
+    // Deterministic: the same plan again.
+    const PlanResult again = climb::cli::plan_wall(w, patent10());
+    EXPECT_EQ(again.moves, r.moves);
+    EXPECT_EQ(again.goal_stance, r.goal_stance);
+    EXPECT_EQ(again.expanded, r.expanded);
+}
+
+TEST(Planner, TooSparseWallIsRefused) {
+    const climb::walls::Wall w = bundled("too_sparse");
+    const PlanResult r = climb::cli::plan_wall(w, patent10());
+    EXPECT_EQ(r.verdict, Verdict::Unclimbable);
+    EXPECT_LT(r.highest_waist, 1.5) << "nothing between 0.6 m and 3 m";
+}
+
+TEST(Planner, GridWallIsClimbable) {
+    const PlanResult r = climb::cli::plan_wall(bundled("grid"), patent10());
+    ASSERT_EQ(r.verdict, Verdict::Climbable);
+    EXPECT_GE(r.moves, 6) << "each foot needs three moves of at most 0.95 m";
+}
+
+TEST(Planner, SearchLimitIsAVerdict) {
+    climb::walls::Wall w = bundled("grid");
+    PlanOptions o = climb::cli::plan_options(w, patent10());
+    o.max_expanded = 3;
+    const PlanResult r = plan(patent10(), climb::cli::solver_wall(w), o);
+    EXPECT_EQ(r.verdict, Verdict::SearchLimit);
+    EXPECT_EQ(r.expanded, 3);
+    EXPECT_STREQ(verdict_name(r.verdict), "search_limit");
+}
+
+// The sweep's cache: one plan per wall hash and robot, the same from every thread.
+TEST(Planner, CacheGivesEveryThreadTheSamePlan) {
+    climb::cli::RunSpec spec;
+    spec.wall = std::make_shared<const climb::walls::Wall>(bundled("ladder"));
+    spec.wall_hash = climb::walls::wall_hash(*spec.wall);
+    climb::cli::PlanCache cache;
+    std::vector<climb::cli::PlanCell> cells(4);
+    std::vector<std::thread> threads;
+    for (int i = 0; i < 4; ++i) threads.emplace_back([&, i] { cells[i] = cache.get(spec); });
+    for (auto& t : threads) t.join();
+    const climb::cli::PlanCell direct = climb::cli::plan_cell(spec);
+    for (const auto& c : cells) {
+        EXPECT_EQ(c.verdict, "climbable");
+        EXPECT_EQ(c.moves, direct.moves);
+    }
+    spec.robot = "no_such_robot";
+    EXPECT_EQ(climb::cli::plan_cell(spec).verdict, "") << "not computed";
+}
