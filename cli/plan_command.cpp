@@ -66,7 +66,7 @@ void add_plan_command(CLI::App& app, int* exit_code) {
     auto args = std::make_shared<Args>();
     cmd->add_option("WALL", args->walls, "wall file(s)")->required();
     cmd->add_option("--robot", args->robot, "robot (climb robots)")->capture_default_str();
-    cmd->add_option("--finish", args->finish, "finish hold ids: the goal is a hand on one of them (default: the waist at goal_height)");
+    cmd->add_option("--finish", args->finish, "finish hold ids: the goal is a hand on one of them (default: the wall's finish holds, else the waist at goal_height)");
     cmd->add_option("--max-expanded", args->max_expanded, "stances expanded before the search gives up")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
@@ -89,7 +89,7 @@ void add_plan_command(CLI::App& app, int* exit_code) {
                 const PlanResult r = plan(*m, solver_wall(wall), o);
                 const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
                 if (i) std::printf("\n");
-                print_plan(wall, file, *m, r, args->finish, s);
+                print_plan(wall, file, *m, r, args->finish.empty() ? wall.finish : args->finish, s);
             } catch (const std::exception& e) {
                 std::fprintf(stderr, "climb plan: %s\n", e.what());
                 *exit_code = kBadInput;

@@ -20,7 +20,9 @@ PlanOptions plan_options(const climb::walls::Wall& wall, const climb_model& m, c
     o.reach_fraction = defaults.reach_fraction;
     o.floor_y = defaults.bounds.floor_y;  // the floor y = 0 (walls/README.md); side edges are off by default
     o.floor_tolerance = defaults.floor_tolerance;
-    for (int id : finish) {
+    // The wall's own finish holds (a route's "done when a hand holds a finish hold")
+    // unless the caller names others.
+    for (int id : finish.empty() ? wall.finish : finish) {
         int index = -1;
         for (std::size_t i = 0; i < wall.holds.size(); ++i)
             if (wall.holds[i].id == id) index = static_cast<int>(i);

@@ -12,8 +12,8 @@
 
 namespace climb::cli {
 
-// `finish`: hold ids (the goal is then a hand on one of them); empty: the waist
-// at the wall's goal_height. Throws std::invalid_argument for a finish id that is
+// `finish`: hold ids (the goal is then a hand on one of them); empty: the wall's
+// own finish holds, and without those the waist at the wall's goal_height. Throws std::invalid_argument for a finish id that is
 // not on the wall, and what wall_start_holds and the planner throw.
 climb::solver::planner::PlanOptions plan_options(const climb::walls::Wall& wall, const climb_model& m,
                                                  const std::vector<int>& finish = {});

@@ -46,7 +46,7 @@ endif()
 
 # Wall files, wall families and `climb walls` (the MoonBoard importer too: its real-data
 # test reads the dataset from CLIMB_MOONBOARD_DATA and is skipped, saying so, without it).
-set(CLIMB_MOONBOARD_DATA "/work/shared/datasets/moonboard" CACHE PATH
+set(CLIMB_MOONBOARD_DATA "${PROJECT_SOURCE_DIR}/walls/moonboard2016" CACHE PATH
     "Folder of holds_moonboard2016.csv and problems_moonboard2016.csv (the importer's real-data test)")
 add_executable(climb_wall_tests test_wall_file.cpp test_wall_families.cpp test_moonboard_import.cpp)
 target_compile_definitions(climb_wall_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
