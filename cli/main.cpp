@@ -134,7 +134,7 @@ int run_command(const std::string& wall_file, const std::string& robot, const st
         spec.wall = std::make_shared<const climb::walls::Wall>(climb::walls::load_wall(wall_file));
         spec.wall_hash = climb::walls::wall_hash(*spec.wall);
         spec.wall_file = wall_file;
-        spec.robot = robot;
+        spec.robot = climb::walls::robot_for(*spec.wall, robot);
         spec.solver = solver;
         spec.integrator = integrator;
         spec.seed = seed;
@@ -143,7 +143,8 @@ int run_command(const std::string& wall_file, const std::string& robot, const st
             auto [k, v] = split_assignment(s);
             spec.parameters[k] = v;
         }
-        if (!climb_model_find(robot.c_str())) throw std::invalid_argument("unknown robot '" + robot + "' (climb robots)");
+        if (!climb_model_find(spec.robot.c_str()))
+            throw std::invalid_argument("unknown robot '" + spec.robot + "' (climb robots)");
         if (integrator != "discrete" && integrator != "cvodes")
             throw std::invalid_argument("integrator '" + integrator + "' is not discrete or cvodes");
         make_run_options(solver, spec.wall->goal_height, spec.wall->sigma ? &*spec.wall->sigma : nullptr, spec.parameters);
@@ -174,7 +175,7 @@ int run_command(const std::string& wall_file, const std::string& robot, const st
         sum.errors = r.status == "error";
         meta.end_time = utc_now();
         meta.summary = &sum;
-        meta.sweep_text = fmt::format("run --wall {} --robot {} --solver {} --integrator {} --seed {}", wall_file, robot,
+        meta.sweep_text = fmt::format("run --wall {} --robot {} --solver {} --integrator {} --seed {}", wall_file, spec.robot,
                                       solver, integrator, seed);
         for (const std::string& s : sets) meta.sweep_text += " --set " + s;
         results.write_meta(meta_json(meta));
@@ -294,13 +295,13 @@ int main(int argc, char** argv) {
     int exit_code = kOk;
 
     auto* run = app.add_subcommand("run", "one climb: prints a summary and writes the results folder");
-    std::string wall, robot = "patent10", solver = "rti", integrator = "discrete", out;
+    std::string wall, robot, solver = "rti", integrator = "discrete", out;
     std::vector<std::string> sets;
     unsigned seed = 0;
     bool trace = false, resume = false, force = false;
     run->add_option("--wall", wall, "wall file")->required();
     run->add_option("--solver", solver, "optimiser (climb solvers)")->capture_default_str();
-    run->add_option("--robot", robot, "robot (climb robots)")->capture_default_str();
+    run->add_option("--robot", robot, "robot (climb robots; default: the wall's robot, else patent10)");
     run->add_option("--integrator", integrator, "prediction integrator: discrete or cvodes")->capture_default_str();
     run->add_option("--set", sets, "a parameter, key=value (repeatable; listed below)");
     run->add_option("--seed", seed, "seed (start_perturbation)")->capture_default_str();

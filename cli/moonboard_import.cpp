@@ -214,6 +214,7 @@ private:
             top = std::max(top, board_.at(f).y);
         }
         w.goal_height = metres(top - g_.hands_above_waist);
+        w.robot = g_.robot;
 
         const auto joined = [](const std::vector<std::string>& v) {
             std::string s;

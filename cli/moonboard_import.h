@@ -30,6 +30,8 @@ struct MoonboardGeometry {
     // goal_height = the highest finish hold - this (the reference robot's hands ride about
     // 0.4 m above its waist). With finish holds the goal is drawn, not the verdict.
     double hands_above_waist = 0.4;
+    // The robot the walls name (a board set for people; README "Robots are data").
+    std::string robot = "patent10_board";
 };
 
 // A problem left out, and why: "FILE: row R: problem ID: FIELD: MESSAGE".

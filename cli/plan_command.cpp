@@ -59,13 +59,13 @@ void add_plan_command(CLI::App& app, int* exit_code) {
         "plan", "the reachability planner: whether the robot's geometry can climb a wall under the arbitration's rules");
     struct Args {
         std::vector<std::string> walls;
-        std::string robot = "patent10";
+        std::string robot;  // empty: each wall's own (climb::walls::robot_for)
         std::vector<int> finish;
         int max_expanded = PlanOptions{}.max_expanded;
     };
     auto args = std::make_shared<Args>();
     cmd->add_option("WALL", args->walls, "wall file(s)")->required();
-    cmd->add_option("--robot", args->robot, "robot (climb robots)")->capture_default_str();
+    cmd->add_option("--robot", args->robot, "robot (climb robots; default: the wall's robot, else patent10)");
     cmd->add_option("--finish", args->finish, "finish hold ids: the goal is a hand on one of them (default: the wall's finish holds, else the waist at goal_height)");
     cmd->add_option("--max-expanded", args->max_expanded, "stances expanded before the search gives up")
         ->capture_default_str()
@@ -73,16 +73,13 @@ void add_plan_command(CLI::App& app, int* exit_code) {
     cmd->footer("exit codes: 0 every wall planned (whatever the verdict), 2 bad input");
     cmd->callback([args, exit_code] {
         *exit_code = kOk;
-        const climb_model* m = climb_model_find(args->robot.c_str());
-        if (!m) {
-            std::fprintf(stderr, "climb plan: unknown robot '%s' (climb robots)\n", args->robot.c_str());
-            *exit_code = kBadInput;
-            return;
-        }
         for (std::size_t i = 0; i < args->walls.size(); ++i) {
             const std::string& file = args->walls[i];
             try {
                 const climb::walls::Wall wall = climb::walls::load_wall(file);
+                const std::string robot = climb::walls::robot_for(wall, args->robot);
+                const climb_model* m = climb_model_find(robot.c_str());
+                if (!m) throw std::invalid_argument("unknown robot '" + robot + "' (climb robots)");
                 PlanOptions o = plan_options(wall, *m, args->finish);
                 o.max_expanded = args->max_expanded;
                 const auto begin = std::chrono::steady_clock::now();

@@ -15,7 +15,8 @@ namespace climb::cli {
 
 struct SweepBlock {
     std::vector<std::string> walls;  // patterns, resolved against the sweep file's folder
-    std::vector<std::string> robots{"patent10"}, solvers{"rti"}, integrators{"discrete"};
+    // robots empty: each wall's own (Wall::robot, else default_robot).
+    std::vector<std::string> robots, solvers{"rti"}, integrators{"discrete"};
     std::vector<std::pair<std::string, std::vector<std::string>>> parameters;  // in file order
     std::vector<unsigned> seeds{0};
     int repeats = 1;

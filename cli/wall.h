@@ -47,6 +47,9 @@ struct Route {
     bool operator!=(const Route& o) const { return !(*this == o); }
 };
 
+// The robot of a wall that names none.
+inline constexpr const char* default_robot = "patent10";
+
 struct Wall {
     std::string name;
     std::string description;      // free text, may be empty
@@ -55,6 +58,10 @@ struct Wall {
     double height = 0.0;          // m
     double goal_height = 0.0;     // m, waist height that completes the climb; in (0, height]
     std::optional<double> sigma;  // m^-2, the wall's potential-field width; none: the run's
+    // The robot a run on this wall uses unless the run or sweep names one (a board set
+    // for people: patent10_board); empty: default_robot. Not part of the wall's hash
+    // (the run id has the robot).
+    std::string robot;
     std::map<int, int> start;     // limb index -> id of the hold it starts on (may be empty)
     // Ids of the finish holds, file order. Not empty: the climb is done when a hand holds
     // one of them (the MoonBoard rule), not when the waist reaches goal_height.
@@ -69,7 +76,7 @@ struct Wall {
     // Content equality: every field but `path`.
     bool operator==(const Wall& o) const {
         return name == o.name && description == o.description && route == o.route && width == o.width &&
-               height == o.height && goal_height == o.goal_height && sigma == o.sigma &&
+               height == o.height && goal_height == o.goal_height && sigma == o.sigma && robot == o.robot &&
                start == o.start && finish == o.finish && generator == o.generator && holds == o.holds;
     }
     bool operator!=(const Wall& o) const { return !(*this == o); }
@@ -81,5 +88,10 @@ struct Wall {
         return nullptr;
     }
 };
+
+// The robot a run on `w` uses: the one asked for, else the wall's, else default_robot.
+inline std::string robot_for(const Wall& w, const std::string& asked) {
+    return !asked.empty() ? asked : !w.robot.empty() ? w.robot : std::string(default_robot);
+}
 
 }  // namespace climb::walls

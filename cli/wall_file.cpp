@@ -38,7 +38,7 @@ std::string join_issues(const std::vector<WallIssue>& issues) {
 constexpr double kSameSpot = 1e-3;  // m
 
 const std::initializer_list<const char*> kTopKeys = {
-    "name", "description", "route", "width", "height", "goal_height", "sigma", "start", "finish", "generator", "holds"};
+    "name", "description", "route", "robot", "width", "height", "goal_height", "sigma", "start", "finish", "generator", "holds"};
 const std::initializer_list<const char*> kHoldKeys = {"id", "x", "y", "stability", "limbs", "label"};
 const std::initializer_list<const char*> kRouteKeys = {"board", "problem_id", "name", "setter", "grade", "grade_index"};
 
@@ -72,6 +72,12 @@ public:
             if (auto s = text(*e)) wall.description = *s;
         }
         if (auto e = find(top, "route")) read_route(*e, wall);
+        if (auto e = find(top, "robot")) {
+            if (auto s = text(*e)) {
+                if (s->empty()) report(*e, "must not be empty (leave the key out for " + std::string(default_robot) + ")");
+                wall.robot = *s;
+            }
+        }
         const auto width = positive(required(top, root, "width"));
         const auto height = positive(required(top, root, "height"));
         if (width) wall.width = *width;
@@ -509,6 +515,7 @@ std::string write_wall(const Wall& wall) {
         if (!r.grade.empty()) out += "  grade: " + yaml_string(r.grade) + "\n";
         if (r.grade_index) out += "  grade_index: " + std::to_string(*r.grade_index) + "\n";
     }
+    if (!wall.robot.empty()) out += "robot: " + yaml_string(wall.robot) + "\n";
     out += "width: " + format_number(wall.width) + "\n";
     out += "height: " + format_number(wall.height) + "\n";
     out += "goal_height: " + format_number(wall.goal_height) + "\n";

@@ -89,7 +89,7 @@ int run_validate(const std::vector<std::string>& files, const StrictCheck& stric
             if (strict) {
                 std::vector<WallIssue> issues;
                 try {
-                    issues = strict(w, robot);
+                    issues = strict(w, robot_for(w, robot));
                 } catch (const std::exception& e) {
                     issues.push_back({f, 0, "start", e.what()});
                 }
@@ -250,10 +250,10 @@ void add_walls_command(CLI::App& app, int* exit_code, StrictCheck strict) {
     CLI::App* validate = walls->add_subcommand("validate", "Check wall files; exit code 2 if any is bad");
     validate->add_option("FILES", *files, "Wall files")->required();
     auto strict_on = std::make_shared<bool>(false);
-    auto robot = std::make_shared<std::string>("patent10");
+    auto robot = std::make_shared<std::string>();  // empty: each wall's own
     if (strict) {
         validate->add_flag("--strict", *strict_on, "also check that the robot's start pose puts every tip on its start hold");
-        validate->add_option("--robot", *robot, "the robot of --strict (default patent10)");
+        validate->add_option("--robot", *robot, "the robot of --strict (default: the wall's robot, else patent10)");
     }
     validate->callback([files, exit_code, strict, strict_on, robot] {
         *exit_code = run_validate(*files, *strict_on ? strict : StrictCheck{}, *robot);

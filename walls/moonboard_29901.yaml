@@ -8,6 +8,7 @@ route:
   setter: Brendan Leader
   grade: 6C
   grade_index: 5
+robot: patent10_board
 width: 2.44
 height: 3.9
 goal_height: 3.37

@@ -8,6 +8,7 @@ route:
   setter: David Carmona
   grade: 6B+
   grade_index: 4
+robot: patent10_board
 width: 2.44
 height: 3.9
 goal_height: 3.37
