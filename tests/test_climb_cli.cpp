@@ -350,7 +350,7 @@ TEST(ClimbCli, BadSweepFilesAndParametersAreBadInput) {
 TEST(ClimbCli, RunsCsvCarriesTheRoutesGradeAndProblemId) {
     const std::string dir = scratch("route_columns");
     std::ofstream(dir + "/sweep.yaml") << "walls: [" << wall("moonboard_29901") << ", " << wall("too_sparse")
-                                       << "]\nsolvers: [rti]\nparameters: {dt_ctrl: 0.1, time_limit: 1}\n";
+                                       << "]\nsolvers: [rti]\nparameters: {dt_ctrl: 0.05, time_limit: 1}\n";
     const Result r = run_climb_binary("sweep " + quote(dir + "/sweep.yaml") + " -j 1 --out " + quote(dir + "/out"), dir);
     ASSERT_EQ(r.code, 0) << r.err;
     const auto runs = rows_of(dir + "/out/runs.csv");
@@ -361,6 +361,16 @@ TEST(ClimbCli, RunsCsvCarriesTheRoutesGradeAndProblemId) {
     EXPECT_EQ(runs[0].at("problem_id"), "29901");
     EXPECT_EQ(runs[0].at("status"), "not_climbed");
     for (const char* c : {"grade", "grade_index", "problem_id"}) EXPECT_EQ(runs[1].at(c), "") << c;
+    // A sweep that names no robot runs each wall with its own: the MoonBoard route's
+    // patent10_board, the wall that names none patent10.
+    EXPECT_EQ(runs[0].at("robot"), "patent10_board");
+    EXPECT_EQ(runs[1].at("robot"), "patent10");
+    // So does `climb run`, unless told otherwise.
+    const std::string args = " --wall " + quote(wall("moonboard_29901")) + " --set dt_ctrl=0.1 --set time_limit=0.2 --out ";
+    ASSERT_EQ(run_climb_binary("run" + args + quote(dir + "/own"), dir).code, 0);
+    EXPECT_EQ(rows_of(dir + "/own/runs.csv")[0].at("robot"), "patent10_board");
+    ASSERT_EQ(run_climb_binary("run --robot patent10" + args + quote(dir + "/told"), dir).code, 0);
+    EXPECT_EQ(rows_of(dir + "/told/runs.csv")[0].at("robot"), "patent10");
 }
 
 // The wall too sparse to climb: a failure within its time limit, not a hang or an error.

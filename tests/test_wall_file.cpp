@@ -102,7 +102,8 @@ const BrokenCase kBrokenCases[] = {
         BrokenCase{"route_unknown_key.yaml", 5, "route.grdae", "unknown route key 'grdae' (did you mean 'grade'?)"},
         BrokenCase{"route_no_problem_id.yaml", 4, "route.problem_id", "missing required key"},
         BrokenCase{"route_grade_index.yaml", 6, "route.grade_index", "-4 must be >= 0"},
-        BrokenCase{"label_empty.yaml", 8, "holds[1].label", "must not be empty"}};
+        BrokenCase{"label_empty.yaml", 8, "holds[1].label", "must not be empty"},
+        BrokenCase{"robot_empty.yaml", 3, "robot", "must not be empty (leave the key out for patent10)"}};
 
 INSTANTIATE_TEST_SUITE_P(EachCase, BrokenWall, ::testing::ValuesIn(kBrokenCases));
 
@@ -196,6 +197,7 @@ Wall tricky_wall() {
     r.grade = "6B+";
     r.grade_index = 4;
     w.route = r;
+    w.robot = "patent10_board";
     return w;
 }
 
@@ -217,6 +219,7 @@ TEST(WallFile, RoundTripsExactly) {
     EXPECT_EQ(back.name, tricky_wall().name);
     EXPECT_EQ(back.route, tricky_wall().route);
     EXPECT_EQ(back.finish, (std::vector<int>{7, -4}));
+    EXPECT_EQ(back.robot, "patent10_board");
     EXPECT_EQ(back.holds[2].label, "null") << "a label that YAML would read as null stays a string";
     EXPECT_EQ(back.holds[0].label, "top: #1");
     EXPECT_EQ(write_wall(back), text) << "the canonical form is a fixed point";
@@ -258,6 +261,9 @@ TEST(WallHash, IgnoresLayoutCommentsAndProvenance) {
     Wall labelled = parse_wall(base, "a.yaml");
     labelled.holds[0].label = "E6";
     EXPECT_EQ(wall_hash(labelled), hash);
+    Wall with_robot = parse_wall(base, "a.yaml");  // the run id carries the robot, not the wall's hash
+    with_robot.robot = "patent10_board";
+    EXPECT_EQ(wall_hash(with_robot), hash);
     // -0 and 0 compare equal, so they are one wall.
     std::string negative_zero = base;
     negative_zero.replace(negative_zero.find("x: 0.0"), 6, "x: -0.0");
