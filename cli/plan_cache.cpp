@@ -1,11 +1,88 @@
 #include "cli/plan_cache.h"
 
+#include <fmt/format.h>
+#include <xxhash.h>
+
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include <unistd.h>
 
 #include "cli/plan_wall.h"
 #include "climbmpc/model.h"
 
 namespace climb::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kCacheHeader = "climbmpc plan 1";
+
+// Which build of this program planned: its file's path, size and time. A rebuilt
+// planner must not read its predecessor's plans.
+const std::string& build_identity() {
+    static const std::string id = [] {
+        std::error_code ec;
+        const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+        if (ec) return std::string();
+        const auto size = fs::file_size(exe, ec);
+        if (ec) return std::string();
+        const auto time = fs::last_write_time(exe, ec);
+        if (ec) return std::string();
+        const std::string key = fmt::format("{}\x1f{}\x1f{}", exe.string(), size, time.time_since_epoch().count());
+        return fmt::format("{:016x}", static_cast<unsigned long long>(XXH3_64bits(key.data(), key.size())));
+    }();
+    return id;
+}
+
+// The cache file of a wall and robot, or empty when there is no cache.
+fs::path cache_file(const RunSpec& spec) {
+    const char* dir = std::getenv("CLIMB_PLAN_CACHE");
+    if (!dir || !*dir || build_identity().empty() || spec.wall_hash.empty()) return {};
+    return fs::path(dir) / fmt::format("{}-{}-{}.plan", spec.robot, spec.wall_hash, build_identity());
+}
+
+bool read_cell(const fs::path& file, PlanCell& c) {
+    std::ifstream in(file);
+    std::string header, verdict;
+    int moves = -1;
+    if (!std::getline(in, header) || header != kCacheHeader) return false;
+    if (!(in >> verdict >> moves)) return false;
+    c.verdict = verdict == "-" ? "" : verdict;
+    c.moves = moves;
+    return true;
+}
+
+// Written whole or not at all (a temporary file renamed over), so that concurrent
+// processes read either nothing or a complete plan.
+void write_cell(const fs::path& file, const PlanCell& c) {
+    std::error_code ec;
+    fs::create_directories(file.parent_path(), ec);
+    const fs::path tmp = file.string() + fmt::format(".{}.tmp", static_cast<long>(::getpid()));
+    {
+        std::ofstream out(tmp, std::ios::trunc);
+        out << kCacheHeader << "\n" << (c.verdict.empty() ? "-" : c.verdict) << " " << c.moves << "\n";
+        if (!out) return;
+    }
+    fs::rename(tmp, file, ec);
+    if (ec) fs::remove(tmp, ec);
+}
+
+}  // namespace
+
+PlanCell cached_plan_cell(const RunSpec& spec) {
+    const fs::path file = cache_file(spec);
+    PlanCell c;
+    if (!file.empty() && read_cell(file, c)) return c;
+    c = plan_cell(spec);
+    if (!file.empty() && !c.verdict.empty()) write_cell(file, c);
+    return c;
+}
 
 PlanCell plan_cell(const RunSpec& spec) {
     PlanCell c;
@@ -33,7 +110,7 @@ PlanCell PlanCache::get(const RunSpec& spec) {
         plan = it->second;
     }
     // The first caller plans, outside the lock; the others wait for its result.
-    if (first) mine.set_value(plan_cell(spec));
+    if (first) mine.set_value(cached_plan_cell(spec));
     return plan.get();
 }
 

@@ -4,6 +4,11 @@
 // first run of a wall and robot plans it, runs of the same pair on other threads
 // wait for that plan; the plan is deterministic, so the columns are the same
 // whatever the number of threads.
+//
+// With CLIMB_PLAN_CACHE set to a folder, plans are also kept there across
+// processes (one small file per wall, robot and build of this program: a rebuilt
+// `climb` plans again), so a nightly job or a test suite that runs `climb` many
+// times on the same walls plans each once.
 #pragma once
 
 #include <future>
@@ -25,6 +30,9 @@ struct PlanCell {
 // default r_grasp and reach). Never throws: a wall or robot the planner refuses
 // gives an empty verdict (the run itself reports the error).
 PlanCell plan_cell(const RunSpec& spec);
+
+// plan_cell through the CLIMB_PLAN_CACHE folder, when it is set.
+PlanCell cached_plan_cell(const RunSpec& spec);
 
 class PlanCache {
 public:

@@ -31,7 +31,7 @@ RunRecord run_climb(const RunSpec& spec, PlanCache* plans) {
     RunRecord rec;
     rec.spec = spec;
     // Before the climb, outside run_s (the yardstick is the wall's, not the run's).
-    rec.plan = plans ? plans->get(spec) : plan_cell(spec);
+    rec.plan = plans ? plans->get(spec) : cached_plan_cell(spec);
     const auto begin = std::chrono::steady_clock::now();
     rec.parameter_values.assign(parameters().size(), "");
     try {

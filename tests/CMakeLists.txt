@@ -62,8 +62,12 @@ target_link_libraries(climb_cli_tests PRIVATE climb_cli GTest::gtest GTest::gtes
 add_dependencies(climb_cli_tests climb)
 # `climb --images` renders through OSMesa, whose framebuffers are never freed (see
 # lsan_osmesa.supp): the same suppressions for the binary these tests run.
+# Every `climb` these tests run plans its wall (runs.csv's plannable): through one plan
+# cache for the suite (cli/plan_cache.h), each wall is planned once per build.
+set(CLIMB_TEST_PLAN_CACHE "CLIMB_PLAN_CACHE=set:${CMAKE_CURRENT_BINARY_DIR}/plan_cache")
 gtest_discover_tests(climb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp:print_suppressions=0")
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp:print_suppressions=0"
+  ENVIRONMENT_MODIFICATION "${CLIMB_TEST_PLAN_CACHE}")
 
 # What `climb` says about itself (--version, run --help) and the progress bar's line.
 add_executable(climb_cli_help_tests test_cli_help.cpp test_progress.cpp)
@@ -90,7 +94,8 @@ target_compile_definitions(climb_reports_tests PRIVATE CLIMB_SOURCE_DIR="${PROJE
                            CLIMB_BINARY="$<TARGET_FILE:climb>")
 target_link_libraries(climb_reports_tests PRIVATE climb_reports LibXml2::LibXml2 GTest::gtest GTest::gtest_main)
 add_dependencies(climb_reports_tests climb)
-gtest_discover_tests(climb_reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(climb_reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+  ENVIRONMENT_MODIFICATION "${CLIMB_TEST_PLAN_CACHE}")
 
 # The reachability planner: hand-made walls with known answers, and bundled walls.
 add_executable(climb_planner_tests test_planner.cpp)

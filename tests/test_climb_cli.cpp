@@ -507,3 +507,33 @@ TEST(ClimbCli, AStartInTheFloorEndsTheRunFloorViolated) {
     EXPECT_EQ(lifted[0].at("floor_violation_s"), "");
     EXPECT_LT(std::stod(lifted[0].at("floor_depth_m")), 0.005);
 }
+
+// CLIMB_PLAN_CACHE keeps a wall's plan across processes: the second run reads the file
+// the first wrote (here doctored, to show that it is read and not planned again); a file
+// that does not read is planned again and rewritten.
+TEST(ClimbCli, ThePlanCacheIsReadAcrossRunsAndAnUnreadableEntryIsPlannedAgain) {
+    const std::string dir = scratch("plan_cache");
+    const std::string cache = dir + "/cache";
+    const std::string args = " --wall " + quote(wall("ladder")) + " --set dt_ctrl=0.1 --set time_limit=0.2 --out ";
+    const std::string env = "CLIMB_PLAN_CACHE=" + quote(cache) + " ";
+    auto run = [&](const std::string& out) {
+        const std::string cmd = env + quote(kClimb) + " run" + args + quote(dir + "/" + out) + " >/dev/null 2>&1 </dev/null";
+        EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+        return rows_of(dir + "/" + out + "/runs.csv").at(0);
+    };
+    const auto first = run("first");
+    EXPECT_EQ(first.at("plannable"), "true");
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(cache)) files.push_back(e.path());
+    ASSERT_EQ(files.size(), 1u);
+    EXPECT_EQ(files[0].filename().string().rfind("patent10-" + first.at("wall_hash") + "-", 0), 0u) << files[0];
+    std::ofstream(files[0], std::ios::trunc) << "climbmpc plan 1\nunclimbable -1\n";
+    const auto doctored = run("second");
+    EXPECT_EQ(doctored.at("plannable"), "false") << "read from the cache";
+    EXPECT_EQ(doctored.at("planned_moves"), "");
+    std::ofstream(files[0], std::ios::trunc) << "not a plan\n";
+    const auto again = run("third");
+    EXPECT_EQ(again.at("plannable"), "true");
+    EXPECT_EQ(again.at("planned_moves"), first.at("planned_moves"));
+    EXPECT_EQ(slurp(files[0].string()).rfind("climbmpc plan 1\nclimbable ", 0), 0u) << "rewritten";
+}
