@@ -44,8 +44,14 @@ struct WallRow {
 }  // namespace
 
 std::vector<std::string> configuration_labels(const Results& res) {
-    std::set<std::string> robots, integrators;
-    for (const Run& r : res.runs) robots.insert(r.robot), integrators.insert(r.integrator);
+    // The robot makes a configuration only when some wall is climbed by more than one:
+    // a wall that names its robot (a MoonBoard route's patent10_board) is, like its
+    // goal_height, the wall's, and its runs share the other walls' columns.
+    std::map<std::string, std::set<std::string>> robots_of_wall;
+    std::set<std::string> integrators;
+    for (const Run& r : res.runs) robots_of_wall[r.wall + "\x1f" + r.wall_hash].insert(r.robot), integrators.insert(r.integrator);
+    bool robot_varies = false;
+    for (const auto& [wall, robots] : robots_of_wall) robot_varies |= robots.size() > 1;
     // The most common value of each parameter among each solver's runs.
     std::map<std::string, std::map<std::string, std::map<std::string, int>>> counts;
     for (const Run& r : res.runs)
@@ -53,7 +59,7 @@ std::vector<std::string> configuration_labels(const Results& res) {
     std::vector<std::string> labels;
     for (const Run& r : res.runs) {
         std::string label = r.solver;
-        if (robots.size() > 1) label += " " + r.robot;
+        if (robot_varies) label += " " + r.robot;
         if (integrators.size() > 1) label += " " + r.integrator;
         for (const std::string& p : res.parameter_columns) {
             const auto& c = counts[r.solver][p];

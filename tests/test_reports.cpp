@@ -103,3 +103,23 @@ TEST(Report, ReducedDefaultSweep) {
     expect_html_sound(f.html);
     for (const std::string& img : f.images) EXPECT_TRUE(fs::exists(img)) << img;
 }
+
+// The robot is part of a configuration only when some wall is run with more than one:
+// a wall that names its own robot shares the other walls' solver columns.
+TEST(Report, TheRobotMakesAConfigurationOnlyWhenAWallHasSeveral) {
+    Results res;
+    auto run = [](const std::string& wall, const std::string& robot) {
+        climb::reports::Run r;
+        r.wall = wall;
+        r.wall_hash = wall + "_hash";
+        r.robot = robot;
+        r.solver = "rti";
+        r.integrator = "discrete";
+        return r;
+    };
+    res.runs = {run("grid", "patent10"), run("moonboard_1", "patent10_board")};
+    EXPECT_EQ(configuration_labels(res), (std::vector<std::string>{"rti", "rti"}));
+    res.runs.push_back(run("grid", "patent10_board"));
+    EXPECT_EQ(configuration_labels(res),
+              (std::vector<std::string>{"rti patent10", "rti patent10_board", "rti patent10_board"}));
+}
