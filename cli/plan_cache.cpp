@@ -15,6 +15,11 @@ PlanCell plan_cell(const RunSpec& spec) {
         const climb::solver::planner::PlanResult r = plan_wall(*spec.wall, *m);
         c.verdict = climb::solver::planner::verdict_name(r.verdict);
         c.moves = r.moves;
+        if (r.verdict == climb::solver::planner::Verdict::Climbable) {
+            for (int hold : r.start_stance) c.sequences.push_back({hold});
+            for (const climb::solver::planner::PlanMove& mv : r.sequence)
+                if (mv.limb >= 0 && mv.limb < static_cast<int>(c.sequences.size())) c.sequences[mv.limb].push_back(mv.to);
+        }
     } catch (const std::exception&) {
         c = PlanCell{};
     }

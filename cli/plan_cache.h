@@ -1,6 +1,6 @@
 // The reachability planner's verdict per (wall hash, robot), computed once per
 // sweep: every run of a sweep carries it in runs.csv (`plannable`,
-// `planned_moves`), so "climbed / plannable" is one division. Thread-safe: the
+// `planned_moves`, `plan_sequences`), so "climbed / plannable" is one division. Thread-safe: the
 // first run of a wall and robot plans it, runs of the same pair on other threads
 // wait for that plan; the plan is deterministic, so the columns are the same
 // whatever the number of threads.
@@ -11,6 +11,7 @@
 #include <mutex>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "cli/run_spec.h"
 
@@ -19,6 +20,10 @@ namespace climb::cli {
 struct PlanCell {
     std::string verdict;  // "climbable", "unclimbable", "search_limit"; empty: not computed (an error)
     int moves = -1;       // the fewest moves when climbable, else -1
+    // Per limb (tip order) the hold ids the fewest-move sequence gives it, its start
+    // hold first: the planner's hold choice beside the closed loop's hold_sequences.
+    // Empty unless climbable.
+    std::vector<std::vector<int>> sequences;
 };
 
 // The plan of a run's wall and robot (plan_wall; the wall's start and goal, the

@@ -86,7 +86,7 @@ std::vector<std::string> runs_columns() {
     for (const char* name : {"robot", "solver", "solver_version", "integrator"}) c.push_back(name);
     for (const ParameterInfo& p : parameters()) c.push_back(p.name);
     for (const char* name : {"seed", "repeat", "climbed", "climb_time_s", "best_height_m", "plannable",
-                             "planned_moves", "n_grasps", "limbs",
+                             "planned_moves", "plan_sequences", "n_grasps", "limbs",
                              "hold_sequences", "support_min", "support_ge2_frac", "support_ge3_frac", "downward_regrasps",
                              "max_limbs_in_flight", "lost_support_s", "start_residuals_m", "start_off_holds", "floor_depth_m",
                              "floor_plan_depth_m", "floor_violation_s", "updates", "solver_failures", "first_failure", "iterations_mean",
@@ -122,6 +122,8 @@ std::vector<std::string> runs_row(const RunRecord& r) {
     std::string limbs, sequences;
     for (std::size_t k = 0; k < r.limb_names.size(); ++k) limbs += (k ? ";" : "") + r.limb_names[k];
     for (std::size_t k = 0; k < m.hold_sequence.size(); ++k) sequences += (k ? ";" : "") + join(m.hold_sequence[k], ' ');
+    std::string plan_sequences;  // the same format: the two read side by side
+    for (std::size_t k = 0; k < r.plan.sequences.size(); ++k) plan_sequences += (k ? ";" : "") + join(r.plan.sequences[k], ' ');
     const bool ran = r.result.updates > 0;
     // A run that ended at its start (a start in the floor) has a plant depth but no plans.
     const bool started = ran || r.result.status == "floor_violated";
@@ -132,7 +134,7 @@ std::vector<std::string> runs_row(const RunRecord& r) {
         std::to_string(s.seed), std::to_string(s.repeat), m.climbed ? "true" : "false",
         m.climbed ? time_num(m.climb_time) : "", ran ? num(m.best_height) : "",
         r.plan.verdict == "climbable" ? "true" : r.plan.verdict == "unclimbable" ? "false" : "",
-        r.plan.moves >= 0 ? std::to_string(r.plan.moves) : "", ran ? std::to_string(m.grasps.size()) : "",
+        r.plan.moves >= 0 ? std::to_string(r.plan.moves) : "", plan_sequences, ran ? std::to_string(m.grasps.size()) : "",
         limbs, sequences, ran ? std::to_string(m.support_min) : "", ran ? num(m.share_support_ge2) : "",
         ran ? num(m.share_support_ge3) : "", ran ? std::to_string(m.downward_regrasps) : "",
         ran ? std::to_string(m.max_limbs_in_flight) : "", time_num(r.result.lost_support_time), residuals,

@@ -14,6 +14,7 @@ add_library(climb_reports STATIC
   html_writer.cpp
   markdown_writer.cpp
   plots.cpp
+  grades.cpp
   report.cpp
   compare.cpp
   report_command.cpp)

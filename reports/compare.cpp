@@ -266,6 +266,13 @@ std::vector<std::string> write_compare(const Comparison& c, const CompareOptions
         fs::exists(cand_report) ? fs::relative(fs::absolute(cand_report), fs::absolute(out_dir)).generic_string() : "";
     const std::vector<std::string> header = {"run", "wall", "solver", "climbed", "climb time (s)", "change", "holds: edit distance",
                                              "first parting", "solve median", "solve p95", "U test p", "verdict"};
+    // GCC 12 at -O2 reports a temporary string of this lambda's long initializer list as
+    // maybe uninitialized (-Wmaybe-uninitialized), a false positive that comes and goes with
+    // the size of Run; the list is well-formed.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
     auto row_of = [&](const RunComparison& r) {
         const Run& a = *r.base;
         const Run& b = *r.cand;
@@ -295,6 +302,9 @@ std::vector<std::string> write_compare(const Comparison& c, const CompareOptions
             Cell(r.u_test ? fmt::format("{:.2g}", r.u_test->p) : "no solve_times/", r.u_test ? "" : "muted"),
             Cell(std::string(verdict_name(r.verdict)) + (why.empty() ? "" : ": " + why), tone)};
     };
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
     auto section = [&](const std::string& title, const std::string& id, auto pred, const std::string& empty) {
         doc.heading(2, title, id);
         std::vector<std::vector<Cell>> rows;

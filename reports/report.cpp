@@ -10,6 +10,7 @@
 #include <set>
 
 #include "reports/document.h"
+#include "reports/grades.h"
 #include "reports/plots.h"
 #include "reports/statistics.h"
 
@@ -145,7 +146,10 @@ ReportFiles write_report(const ReportOptions& opt) {
     }
 
     {
-        Text toc = plain("Contents: ") + link("summary", "#summary") + plain(" · ") + link("runs", "#runs") + plain(" · ") +
+        Text toc = plain("Contents: ") + link("summary", "#summary") + plain(" · ");
+        // Real routes (walls with a grade) get their own section.
+        if (has_grades(res)) toc = toc + link("grades", "#grades") + plain(" · ");
+        toc = toc + link("runs", "#runs") + plain(" · ") +
                    link("hold choice", "#holds") + plain(" · ") + link("plots", "#plots");
         // `climb compare` may have written its verdict beside this report.
         if (fs::exists(fs::path(out_dir) / "compare.html")) toc = toc + plain(" · ") + link("comparison with the baseline", "compare.html");
@@ -229,6 +233,9 @@ ReportFiles write_report(const ReportOptions& opt) {
                         "Green: the fastest climb of the wall (the highest reach when none climbed); bold timing: the "
                         "wall's lowest median solve time. Click a cell for its run."));
     }
+
+    // --- Walls that carry a grade.
+    if (has_grades(res)) add_grade_section(doc, res, labels, configs);
 
     // --- Every run.
     doc.heading(2, "Runs", "runs");

@@ -123,6 +123,12 @@ Results read_results(const std::string& dir) {
         r.limbs = climb::cli::split_list(r.get("limbs"), ';');
         for (const std::string& seq : climb::cli::split_list(r.get("hold_sequences"), ';')) r.hold_sequences.push_back(parse_ints(seq));
         r.hold_sequences.resize(std::max(r.hold_sequences.size(), r.limbs.size()));
+        r.grade = r.get("grade");
+        if (const auto g = to_number(r.get("grade_index"))) r.grade_index = static_cast<int>(*g);
+        if (r.get("plannable") == "true") r.plannable = true;
+        else if (r.get("plannable") == "false") r.plannable = false;
+        if (const auto m = to_number(r.get("planned_moves"))) r.planned_moves = static_cast<int>(*m);
+        for (const std::string& seq : climb::cli::split_list(r.get("plan_sequences"), ';')) r.plan_sequences.push_back(parse_ints(seq));
         res.runs.push_back(std::move(r));
     }
 

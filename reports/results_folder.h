@@ -38,6 +38,13 @@ struct Run {
     int n_grasps = 0, support_min = 0, updates = 0, solver_failures = 0;
     std::vector<std::string> limbs;               // limb names, tip order
     std::vector<std::vector<int>> hold_sequences;  // per limb, time order
+    // The wall's route and the reachability planner's verdict (empty / nullopt when the
+    // column is absent or empty: a wall that is no route, an older folder, a search limit).
+    std::string grade;                        // as the board writes it: "6B+"
+    std::optional<int> grade_index;           // the board's ordinal of it (0 = 5+, 1 = 6A, ...)
+    std::optional<bool> plannable;
+    std::optional<int> planned_moves;
+    std::vector<std::vector<int>> plan_sequences;  // per limb, the planner's holds (start first)
     std::vector<Grasp> grasps;                    // grasps.csv rows of this run, file order
     bool has_grasp_rows = false;                  // grasps.csv exists (a run may have no grasps)
 

@@ -49,6 +49,38 @@ MannWhitney mann_whitney_u(const std::vector<double>& x, const std::vector<doubl
     return r;
 }
 
+std::vector<double> average_ranks(const std::vector<double>& v) {
+    std::vector<std::size_t> order(v.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+    std::vector<double> ranks(v.size());
+    for (std::size_t i = 0; i < order.size();) {
+        std::size_t j = i;
+        while (j < order.size() && v[order[j]] == v[order[i]]) ++j;
+        const double mean_rank = (static_cast<double>(i + 1) + static_cast<double>(j)) / 2;
+        for (std::size_t k = i; k < j; ++k) ranks[order[k]] = mean_rank;
+        i = j;
+    }
+    return ranks;
+}
+
+Spearman spearman(const std::vector<double>& x, const std::vector<double>& y) {
+    Spearman s;
+    s.n = std::min(x.size(), y.size());
+    if (s.n < 3 || x.size() != y.size()) return s;
+    const std::vector<double> rx = average_ranks(x), ry = average_ranks(y);
+    // Both rank vectors have the mean (n + 1) / 2.
+    const double mean = (static_cast<double>(s.n) + 1) / 2;
+    double sxy = 0, sxx = 0, syy = 0;
+    for (std::size_t i = 0; i < s.n; ++i) {
+        const double dx = rx[i] - mean, dy = ry[i] - mean;
+        sxy += dx * dy, sxx += dx * dx, syy += dy * dy;
+    }
+    if (!(sxx > 0) || !(syy > 0)) return s;  // a constant side: no ranks to correlate
+    s.rho = std::clamp(sxy / std::sqrt(sxx * syy), -1.0, 1.0);
+    return s;
+}
+
 std::size_t edit_distance(const std::vector<int>& a, const std::vector<int>& b) { return common::edit_distance(a, b); }
 
 long first_difference(const std::vector<int>& a, const std::vector<int>& b) {

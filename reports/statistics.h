@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace climb::reports {
@@ -25,6 +26,19 @@ struct MannWhitney {
 // hundreds of updates, where the approximation is exact enough. p = 1 when either
 // sample is empty or every value is tied.
 MannWhitney mann_whitney_u(const std::vector<double>& x, const std::vector<double>& y);
+
+// Ranks 1..n of a sample, tied values given the mean of the ranks they span
+// (scipy.stats.rankdata's "average").
+std::vector<double> average_ranks(const std::vector<double>& sample);
+
+struct Spearman {
+    std::optional<double> rho;  // nullopt: fewer than 3 pairs, or one side constant
+    std::size_t n = 0;          // pairs
+};
+
+// Spearman's rank correlation: Pearson's correlation of the two samples' average
+// ranks (scipy.stats.spearmanr on data with ties). x and y are pairs, same length.
+Spearman spearman(const std::vector<double>& x, const std::vector<double>& y);
 
 // Levenshtein distance (insert, delete, substitute, each 1).
 std::size_t edit_distance(const std::vector<int>& a, const std::vector<int>& b);
