@@ -23,6 +23,7 @@
 
 #include "cli/csv.h"
 #include "cli/results.h"
+#include "cli/wall_file.h"
 
 extern char** environ;
 
@@ -177,6 +178,48 @@ TEST(ClimbCli, PlanPrintsTheVerdictAndExitsZeroEitherWay) {
     EXPECT_NE(ok.out.find("highest waist"), std::string::npos) << ok.out;
     EXPECT_EQ(run_climb_binary("plan " + quote(dir + "/no_such_wall.yaml"), dir).code, 2);
     EXPECT_EQ(run_climb_binary("plan " + quote(wall("ladder")) + " --robot no_such_robot", dir).code, 2);
+}
+
+// runs.csv plan_sequences: the planner's holds per limb, start hold first, formatted as
+// hold_sequences. A climbable wall and a short run (the plan is the wall's, not the run's).
+TEST(ClimbCli, RunWritesThePlannersHoldSequencesForAClimbableWall) {
+    const std::string dir = scratch("plan_sequences");
+    const Result r = run_climb_binary("run --wall " + quote(wall("ladder")) +
+                                          " --set time_limit=0.5 --set dt_ctrl=0.05 --out " + quote(dir + "/out"),
+                                      dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const CsvFile f = read_csv(dir + "/out/runs.csv");
+    const auto& cols = f.rows.at(0);
+    const auto at = std::find(cols.begin(), cols.end(), "plan_sequences");
+    ASSERT_NE(at, cols.end());
+    EXPECT_EQ(*(at - 1), "planned_moves") << "right after planned_moves";
+    const auto runs = rows_of(dir + "/out/runs.csv");
+    ASSERT_EQ(runs.size(), 1u);
+    const auto& row = runs[0];
+    ASSERT_EQ(row.at("plannable"), "true");
+    const std::vector<std::string> limbs = climb::cli::split_list(row.at("limbs"), ';');
+    const std::vector<std::string> seqs = climb::cli::split_list(row.at("plan_sequences"), ';');
+    ASSERT_EQ(seqs.size(), limbs.size()) << row.at("plan_sequences");
+    // Per limb its start hold and one hold per move it makes, each strictly higher (the
+    // planner's rule): as many holds as limbs plus moves.
+    const climb::walls::Wall w = climb::walls::load_wall(wall("ladder"));
+    std::map<int, double> height;
+    for (const auto& h : w.holds) height[h.id] = h.y;
+    std::size_t holds = 0;
+    for (const std::string& s : seqs) {
+        std::istringstream in(s);
+        std::vector<int> ids;
+        for (int id; in >> id;) ids.push_back(id);
+        ASSERT_FALSE(ids.empty()) << "every limb has its start hold";
+        for (std::size_t j = 0; j < ids.size(); ++j) {
+            ASSERT_TRUE(height.count(ids[j])) << "hold " << ids[j] << " is on the wall";
+            if (j) {
+                EXPECT_GT(height[ids[j]], height[ids[j - 1]]) << s;
+            }
+        }
+        holds += ids.size();
+    }
+    EXPECT_EQ(std::to_string(holds - limbs.size()), row.at("planned_moves"));
 }
 
 TEST(ClimbCli, SweepCsvParsesWithTypedColumns) {
