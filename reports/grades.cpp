@@ -147,6 +147,7 @@ void hardest_table(Document& doc, const Results& res, const GradeStats& st) {
               plain("Hardest relative to grade: the runs that did not climb, the lowest grade first; within a grade "
                     "those the planner found a sequence for first (the geometry allows the climb; the controller did "
                     "not make it), fewer planned moves first, then the lower best height.") +
+                  plain(st.all.climbed ? "" : " Nothing climbed here, so these are simply the lowest grades' failures.") +
                   plain(more(rows.size(), st.hardest.size())));
 }
 
@@ -282,8 +283,11 @@ void add_grade_section(Document& doc, const Results& res, const std::vector<std:
         const GradeStats st = grade_stats(res, runs);
         if (configs.size() > 1) doc.heading(3, "Grades: " + c, "grades-" + anchor(c));
         std::string left_out;
-        if (st.errored) left_out += fmt::format(" {} errored runs left out.", st.errored);
-        if (st.ungraded) left_out += fmt::format(" {} runs on walls without a grade left out.", st.ungraded);
+        if (st.errored) left_out += fmt::format(" Left out: {} errored run{}", st.errored, st.errored == 1 ? "" : "s");
+        if (st.ungraded)
+            left_out += fmt::format("{} {} run{} on walls without a grade", st.errored ? "," : " Left out:", st.ungraded,
+                                    st.ungraded == 1 ? "" : "s");
+        if (!left_out.empty()) left_out += ".";
         if (!st.all.runs) {
             doc.paragraph(plain("No graded runs in this configuration." + left_out));
             continue;

@@ -177,7 +177,7 @@ TEST(GradeSection, InTheReportOnlyWhenRunsCarryAGrade) {
     // 6B+: 3 problems, 3 runs, 1 climbed, 2 plannable, 1 of those climbed, median 20.50 s.
     EXPECT_NE(md.find("| 6B+ | 3 | 3 | 1 (33%) | 2 | 1/2 (50%) | 20.50 |"), std::string::npos) << md;
     EXPECT_NE(md.find("| 7A | 2 | 2 | 0 (0%) | 0 (1 not judged) | — | — |"), std::string::npos) << md;
-    EXPECT_NE(md.find("1 errored runs left out. 1 runs on walls without a grade left out."), std::string::npos);
+    EXPECT_NE(md.find("Left out: 1 errored run, 1 run on walls without a grade."), std::string::npos);
     EXPECT_NE(md.find("| success (climbed 1, else 0): every graded run | -0.22 | 6 |"), std::string::npos) << md;
     EXPECT_NE(md.find("| climb time: climbed runs | n/a | 2 | fewer than 3 pairs |"), std::string::npos) << md;
     EXPECT_NE(md.find("| planned move count: plannable runs | +0.87 | 3 |"), std::string::npos) << md;
