@@ -115,11 +115,14 @@ void correlation_table(Document& doc, const GradeStats& st) {
         {Cell("climb time: climbed runs"), rho_cell(st.climb_time), Cell(std::to_string(st.climb_time.n)),
          Cell(rho_note(st.climb_time))},
         {Cell("planned move count: plannable runs"), rho_cell(st.planned_moves), Cell(std::to_string(st.planned_moves.n)),
-         Cell(rho_note(st.planned_moves))}};
+         Cell(rho_note(st.planned_moves))},
+        {Cell("best height: graded runs that ran"), rho_cell(st.best_height), Cell(std::to_string(st.best_height.n)),
+         Cell(rho_note(st.best_height))}};
     doc.table({"grade_index against", "Spearman ρ", "n (pairs)", "n/a because"}, rows,
               plain("Spearman's rank correlation of the grade's ordinal with each: ties get their average rank; n/a with "
                     "fewer than 3 pairs or when one side is constant (nothing climbed, one grade). Negative with success "
-                    "and positive with time and moves would say harder grades are harder for the robot too; a weak ρ is "
+                    "and height, positive with time and moves, would say harder grades are harder for the robot too (best "
+                    "height is the one figure left when nothing climbs); a weak ρ is "
                     "a finding (the grade is a human's difficulty), not a fault."));
 }
 
@@ -144,10 +147,10 @@ void hardest_table(Document& doc, const Results& res, const GradeStats& st) {
                         Cell(fmt::format("{:.2f}", r.best_height_m)), Cell(r.status), Cell(above)});
     }
     doc.table({"problem", "grade", "plannable", "best height (m)", "status", "climbed at this grade or harder"}, rows,
-              plain("Hardest relative to grade: the runs that did not climb, the lowest grade first; within a grade "
-                    "those the planner found a sequence for first (the geometry allows the climb; the controller did "
-                    "not make it), fewer planned moves first, then the lower best height.") +
-                  plain(st.all.climbed ? "" : " Nothing climbed here, so these are simply the lowest grades' failures.") +
+              plain("Hardest relative to grade: the runs that did not climb, first those whose wall the planner found "
+                    "a sequence for (the geometry allows the climb; the controller did not make it), then those it could "
+                    "not judge, then the rest; in each the lowest grade first, then fewer planned moves, then the lower "
+                    "best height. The last column counts the runs at this grade or a harder one that climbed.") +
                   plain(more(rows.size(), st.hardest.size())));
 }
 
@@ -216,7 +219,7 @@ GradeStats grade_stats(const Results& res, const std::vector<std::size_t>& runs)
     std::map<std::pair<int, std::string>, GradeRow> rows;
     std::map<std::pair<int, std::string>, std::set<std::string>> walls;
     std::set<std::string> all_walls;
-    std::vector<double> g_success, success, g_time, time, g_moves, moves;
+    std::vector<double> g_success, success, g_time, time, g_moves, moves, g_height, height;
     std::vector<std::size_t> graded_runs;
     for (std::size_t i : runs) {
         const Run& r = res.runs[i];
@@ -242,6 +245,8 @@ GradeStats grade_stats(const Results& res, const std::vector<std::size_t>& runs)
         g_success.push_back(g), success.push_back(r.climbed ? 1 : 0);
         if (r.climbed && r.climb_time_s) g_time.push_back(g), time.push_back(*r.climb_time_s);
         if (r.plannable.value_or(false) && r.planned_moves) g_moves.push_back(g), moves.push_back(*r.planned_moves);
+        // Empty for a run that never made an update.
+        if (to_number(r.get("best_height_m"))) g_height.push_back(g), height.push_back(r.best_height_m);
     }
     for (auto& [key, row] : rows) {
         row.problems = walls[key].size();
@@ -251,6 +256,7 @@ GradeStats grade_stats(const Results& res, const std::vector<std::size_t>& runs)
     st.success = spearman(g_success, success);
     st.climb_time = spearman(g_time, time);
     st.planned_moves = spearman(g_moves, moves);
+    st.best_height = spearman(g_height, height);
 
     for (std::size_t i : graded_runs) {
         const Run& r = res.runs[i];
@@ -259,7 +265,7 @@ GradeStats grade_stats(const Results& res, const std::vector<std::size_t>& runs)
     }
     auto hardness = [&](std::size_t i) {
         const Run& r = res.runs[i];
-        return std::make_tuple(grade_key(r), plannable_rank(r), r.planned_moves.value_or(INT_MAX), r.best_height_m, r.wall,
+        return std::make_tuple(plannable_rank(r), grade_key(r), r.planned_moves.value_or(INT_MAX), r.best_height_m, r.wall,
                                r.run_id);
     };
     std::sort(st.hardest.begin(), st.hardest.end(), [&](std::size_t a, std::size_t b) { return hardness(a) < hardness(b); });

@@ -33,11 +33,13 @@ struct GradeStats {
     std::vector<GradeRow> rows;  // by grade_index (rows without one last), then grade text
     GradeRow all;                // every graded run
     // grade_index against: climbed (0/1) over graded runs; climb time over climbed runs;
-    // planned_moves over plannable runs.
-    Spearman success, climb_time, planned_moves;
-    // Failed graded runs, hardest relative to their grade first: the lowest grade first;
-    // within a grade the plannable ones (the geometry allows a climb) first, fewer
-    // planned moves first, then the lower best height. Run indices, all of them.
+    // planned_moves over plannable runs; and best height over graded runs that ran (the
+    // one figure left when nothing climbs).
+    Spearman success, climb_time, planned_moves, best_height;
+    // Failed graded runs, hardest relative to their grade first: those whose wall is
+    // plannable (the geometry allows the climb, the controller did not make it) first,
+    // then those the planner could not judge, then the unplannable; in each the lowest
+    // grade first, then fewer planned moves, then the lower best height. Run indices, all.
     std::vector<std::size_t> hardest;
     // Graded runs that climbed or whose wall is plannable, by grade: whose hand sequences
     // the section sets beside the planner's. Run indices, all of them.

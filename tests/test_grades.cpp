@@ -151,6 +151,12 @@ TEST(GradeSection, CountsByGradeOnAHandWrittenRunsCsv) {
     ASSERT_TRUE(st.planned_moves.rho);
     EXPECT_NEAR(*st.planned_moves.rho, 1.5 / std::sqrt(3.0), 1e-12);
     EXPECT_EQ(st.planned_moves.n, 3u);
+    // Best height over the six: grades ranks [2, 2, 2, 4, 5.5, 5.5] (dx about 3.5: -1.5 x3, .5,
+    // 2, 2), heights [1.5, 1.2, 1.0, 1.6, 0.9, 1.1] ranks [5, 4, 2, 6, 1, 3] (dy: 1.5, .5,
+    // -1.5, 2.5, -2.5, -.5): sum dx dy = -5.5, sum dx^2 = 15, sum dy^2 = 17.5.
+    ASSERT_TRUE(st.best_height.rho);
+    EXPECT_NEAR(*st.best_height.rho, -5.5 / std::sqrt(15 * 17.5), 1e-12);
+    EXPECT_EQ(st.best_height.n, 6u);
 }
 
 TEST(GradeSection, HardestRelativeToGradeAndTheSequencesInGradeOrder) {
@@ -159,9 +165,8 @@ TEST(GradeSection, HardestRelativeToGradeAndTheSequencesInGradeOrder) {
     std::vector<std::string> hardest, sequences;
     for (std::size_t i : st.hardest) hardest.push_back(res.runs[i].wall);
     for (std::size_t i : st.sequences) sequences.push_back(res.runs[i].wall);
-    // Lowest grade first; in it the plannable failure first; at 7A the unjudged before
-    // the unplannable.
-    EXPECT_EQ(hardest, (std::vector<std::string>{"mb_2", "mb_3", "mb_5", "mb_6"}));
+    // The plannable failure, the unjudged one, then the unplannable, lowest grade first.
+    EXPECT_EQ(hardest, (std::vector<std::string>{"mb_2", "mb_5", "mb_3", "mb_6"}));
     EXPECT_EQ(sequences, (std::vector<std::string>{"mb_1", "mb_2", "mb_4"}));
     EXPECT_EQ(res.runs[0].plan_sequences, (std::vector<std::vector<int>>{{10, 20, 30}, {11, 21}, {1}, {2}}));
 }
