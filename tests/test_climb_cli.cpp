@@ -124,7 +124,7 @@ TEST(ClimbCli, RunsCsvHasTheDocumentedKeyColumns) {
                             "solver_version", "integrator", "seed",
                             "climbed", "climb_time_s", "best_height_m", "n_grasps", "solve_ms_mean", "solve_ms_median",
                             "solve_ms_p95", "solve_ms_max", "rt_factor", "release", "support_min", "support_ge3_frac",
-                            "downward_regrasps", "status", "error"})
+                            "downward_regrasps", "plannable", "planned_moves", "plan_sequences", "status", "error"})
         EXPECT_NE(std::find(cols.begin(), cols.end(), key), cols.end()) << key;
     EXPECT_EQ(std::set<std::string>(cols.begin(), cols.end()).size(), cols.size()) << "a column name twice";
 }
@@ -152,6 +152,7 @@ TEST(ClimbCli, RunClimbsTheGridWall) {
     // The reachability planner's yardstick for the wall and robot.
     EXPECT_EQ(row.at("plannable"), "true");
     EXPECT_TRUE(is_number(row.at("planned_moves")));
+    EXPECT_FALSE(row.at("plan_sequences").empty());
     // Its grasps, per-update solve times and trace.
     const auto grasps = rows_of(dir + "/out/grasps.csv");
     EXPECT_EQ(std::to_string(grasps.size()), row.at("n_grasps"));
@@ -243,6 +244,7 @@ TEST(ClimbCli, SweepCsvParsesWithTypedColumns) {
         EXPECT_EQ(row.at("dt_ctrl"), "0.05");
         EXPECT_TRUE(row.at("plannable") == "true" || row.at("plannable") == "false" || row.at("plannable").empty());
         EXPECT_EQ(row.at("planned_moves").empty(), row.at("plannable") != "true");
+        EXPECT_EQ(row.at("plan_sequences").empty(), row.at("plannable") != "true");
         EXPECT_EQ(row.at("wall_hash").size(), 16u);
         EXPECT_NE(row.at("status"), "error") << row.at("error");
     }
