@@ -279,8 +279,8 @@ void add_grade_section(Document& doc, const Results& res, const std::vector<std:
     doc.heading(2, "Grades", "grades");
     doc.paragraph(plain("Walls that carry a grade (runs.csv grade and grade_index: real routes, such as MoonBoard problems), "
                         "per solver configuration: success and climb time by grade, climbed / plannable (the reachability "
-                        "planner's verdict, geometry only), the grade's rank correlation with success, climb time and the "
-                        "planned move count, the problems hardest relative to their grade, and the hands' hold sequences "
+                        "planner's verdict, geometry only), the grade's rank correlation with success, climb time, the "
+                        "planned move count and best height, the problems hardest relative to their grade, and the hands' hold sequences "
                         "beside the planner's. Runs that errored and runs on walls without a grade are left out."));
     for (const std::string& c : configs) {
         std::vector<std::size_t> runs;
