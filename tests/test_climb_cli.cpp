@@ -23,6 +23,7 @@
 
 #include "cli/csv.h"
 #include "cli/results.h"
+#include "cli/wall_file.h"
 
 extern char** environ;
 
@@ -123,7 +124,7 @@ TEST(ClimbCli, RunsCsvHasTheDocumentedKeyColumns) {
                             "solver_version", "integrator", "seed",
                             "climbed", "climb_time_s", "best_height_m", "n_grasps", "solve_ms_mean", "solve_ms_median",
                             "solve_ms_p95", "solve_ms_max", "rt_factor", "release", "support_min", "support_ge3_frac",
-                            "downward_regrasps", "status", "error"})
+                            "downward_regrasps", "plannable", "planned_moves", "plan_sequences", "status", "error"})
         EXPECT_NE(std::find(cols.begin(), cols.end(), key), cols.end()) << key;
     EXPECT_EQ(std::set<std::string>(cols.begin(), cols.end()).size(), cols.size()) << "a column name twice";
 }
@@ -151,6 +152,7 @@ TEST(ClimbCli, RunClimbsTheGridWall) {
     // The reachability planner's yardstick for the wall and robot.
     EXPECT_EQ(row.at("plannable"), "true");
     EXPECT_TRUE(is_number(row.at("planned_moves")));
+    EXPECT_FALSE(row.at("plan_sequences").empty());
     // Its grasps, per-update solve times and trace.
     const auto grasps = rows_of(dir + "/out/grasps.csv");
     EXPECT_EQ(std::to_string(grasps.size()), row.at("n_grasps"));
@@ -179,6 +181,48 @@ TEST(ClimbCli, PlanPrintsTheVerdictAndExitsZeroEitherWay) {
     EXPECT_EQ(run_climb_binary("plan " + quote(wall("ladder")) + " --robot no_such_robot", dir).code, 2);
 }
 
+// runs.csv plan_sequences: the planner's holds per limb, start hold first, formatted as
+// hold_sequences. A climbable wall and a short run (the plan is the wall's, not the run's).
+TEST(ClimbCli, RunWritesThePlannersHoldSequencesForAClimbableWall) {
+    const std::string dir = scratch("plan_sequences");
+    const Result r = run_climb_binary("run --wall " + quote(wall("ladder")) +
+                                          " --set time_limit=0.5 --set dt_ctrl=0.05 --out " + quote(dir + "/out"),
+                                      dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const CsvFile f = read_csv(dir + "/out/runs.csv");
+    const auto& cols = f.rows.at(0);
+    const auto at = std::find(cols.begin(), cols.end(), "plan_sequences");
+    ASSERT_NE(at, cols.end());
+    EXPECT_EQ(*(at - 1), "planned_moves") << "right after planned_moves";
+    const auto runs = rows_of(dir + "/out/runs.csv");
+    ASSERT_EQ(runs.size(), 1u);
+    const auto& row = runs[0];
+    ASSERT_EQ(row.at("plannable"), "true");
+    const std::vector<std::string> limbs = climb::cli::split_list(row.at("limbs"), ';');
+    const std::vector<std::string> seqs = climb::cli::split_list(row.at("plan_sequences"), ';');
+    ASSERT_EQ(seqs.size(), limbs.size()) << row.at("plan_sequences");
+    // Per limb its start hold and one hold per move it makes, each strictly higher (the
+    // planner's rule): as many holds as limbs plus moves.
+    const climb::walls::Wall w = climb::walls::load_wall(wall("ladder"));
+    std::map<int, double> height;
+    for (const auto& h : w.holds) height[h.id] = h.y;
+    std::size_t holds = 0;
+    for (const std::string& s : seqs) {
+        std::istringstream in(s);
+        std::vector<int> ids;
+        for (int id; in >> id;) ids.push_back(id);
+        ASSERT_FALSE(ids.empty()) << "every limb has its start hold";
+        for (std::size_t j = 0; j < ids.size(); ++j) {
+            ASSERT_TRUE(height.count(ids[j])) << "hold " << ids[j] << " is on the wall";
+            if (j) {
+                EXPECT_GT(height[ids[j]], height[ids[j - 1]]) << s;
+            }
+        }
+        holds += ids.size();
+    }
+    EXPECT_EQ(std::to_string(holds - limbs.size()), row.at("planned_moves"));
+}
+
 TEST(ClimbCli, SweepCsvParsesWithTypedColumns) {
     const std::string dir = scratch("sweep");
     const Result r = run_climb_binary("sweep " + quote(write_sweep(dir)) + " -j 2 --out " + quote(dir + "/out"), dir);
@@ -200,6 +244,7 @@ TEST(ClimbCli, SweepCsvParsesWithTypedColumns) {
         EXPECT_EQ(row.at("dt_ctrl"), "0.05");
         EXPECT_TRUE(row.at("plannable") == "true" || row.at("plannable") == "false" || row.at("plannable").empty());
         EXPECT_EQ(row.at("planned_moves").empty(), row.at("plannable") != "true");
+        EXPECT_EQ(row.at("plan_sequences").empty(), row.at("plannable") != "true");
         EXPECT_EQ(row.at("wall_hash").size(), 16u);
         EXPECT_NE(row.at("status"), "error") << row.at("error");
     }
