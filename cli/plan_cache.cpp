@@ -21,7 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kCacheHeader = "climbmpc plan 1";
+// Line 1 this header, line 2 "verdict moves", then one line per limb: its planned
+// hold ids (none unless climbable).
+constexpr const char* kCacheHeader = "climbmpc plan 2";
 
 // Which build of this program planned: its file's path, size and time. A rebuilt
 // planner must not read its predecessor's plans.
@@ -53,8 +55,20 @@ bool read_cell(const fs::path& file, PlanCell& c) {
     int moves = -1;
     if (!std::getline(in, header) || header != kCacheHeader) return false;
     if (!(in >> verdict >> moves)) return false;
+    std::string line;
+    std::getline(in, line);  // the rest of line 2
+    std::vector<std::vector<int>> sequences;
+    while (std::getline(in, line)) {
+        std::istringstream holds(line);
+        std::vector<int> limb;
+        for (int h; holds >> h;) limb.push_back(h);
+        if (!holds.eof()) return false;
+        sequences.push_back(std::move(limb));
+    }
+    if ((verdict == "climbable") != !sequences.empty()) return false;
     c.verdict = verdict == "-" ? "" : verdict;
     c.moves = moves;
+    c.sequences = std::move(sequences);
     return true;
 }
 
@@ -67,6 +81,10 @@ void write_cell(const fs::path& file, const PlanCell& c) {
     {
         std::ofstream out(tmp, std::ios::trunc);
         out << kCacheHeader << "\n" << (c.verdict.empty() ? "-" : c.verdict) << " " << c.moves << "\n";
+        for (const std::vector<int>& limb : c.sequences) {
+            for (std::size_t i = 0; i < limb.size(); ++i) out << (i ? " " : "") << limb[i];
+            out << "\n";
+        }
         if (!out) return;
     }
     fs::rename(tmp, file, ec);

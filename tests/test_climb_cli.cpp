@@ -572,13 +572,19 @@ TEST(ClimbCli, ThePlanCacheIsReadAcrossRunsAndAnUnreadableEntryIsPlannedAgain) {
     for (const auto& e : fs::directory_iterator(cache)) files.push_back(e.path());
     ASSERT_EQ(files.size(), 1u);
     EXPECT_EQ(files[0].filename().string().rfind("patent10-" + first.at("wall_hash") + "-", 0), 0u) << files[0];
-    std::ofstream(files[0], std::ios::trunc) << "climbmpc plan 1\nunclimbable -1\n";
+    EXPECT_EQ(slurp(files[0].string()).rfind("climbmpc plan 2\nclimbable " + first.at("planned_moves") + "\n", 0), 0u);
+    std::ofstream(files[0], std::ios::trunc) << "climbmpc plan 2\nunclimbable -1\n";
     const auto doctored = run("second");
     EXPECT_EQ(doctored.at("plannable"), "false") << "read from the cache";
     EXPECT_EQ(doctored.at("planned_moves"), "");
+    EXPECT_EQ(doctored.at("plan_sequences"), "");
     std::ofstream(files[0], std::ios::trunc) << "not a plan\n";
     const auto again = run("third");
     EXPECT_EQ(again.at("plannable"), "true");
     EXPECT_EQ(again.at("planned_moves"), first.at("planned_moves"));
-    EXPECT_EQ(slurp(files[0].string()).rfind("climbmpc plan 1\nclimbable ", 0), 0u) << "rewritten";
+    EXPECT_EQ(again.at("plan_sequences"), first.at("plan_sequences"));
+    EXPECT_FALSE(first.at("plan_sequences").empty());
+    EXPECT_EQ(slurp(files[0].string()).rfind("climbmpc plan 2\nclimbable ", 0), 0u) << "rewritten";
+    // Read back from the cache, the sequences are the planner's own.
+    EXPECT_EQ(run("fourth").at("plan_sequences"), first.at("plan_sequences"));
 }
