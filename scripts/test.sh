@@ -23,7 +23,7 @@ run_suite release "" -DCMAKE_BUILD_TYPE=Release
 # half of CI's time at 5150763) run in the release suite only; every unit,
 # derivative, parser, results-folder and single-climb test runs in both.
 asan_skip='ClimbCli\.SameSweepGivesTheSameCsvWithOneOrTwoJobs|ClimbCli\.ResumeAfterAKilledSweep|IpoptClimbing\.ClosedLoop'
-asan_skip+='|Report\.ReducedDefaultSweep|Compare\.(DegradedCopy|SolveTimeRegression|RunsOnOneSide|MatchesByColumns|CommandLine|WithoutSolveTimes|LostSupport)'
-asan_skip+='|CgmresClimbing\.ClimbsTheGridWall|NloptClosedLoop'
+asan_skip+='|Report\.ReducedDefaultSweep|Compare\.(DegradedCopy|SolveTimeRegression|RunsOnOneSide|MatchesByColumns|CommandLine|WithoutSolveTimes|LostSupport|FloorViolated)'
+asan_skip+='|CgmresClimbing\.ClimbsTheGridWall|NloptClosedLoop|Planner\.GridWallIsClimbable'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   run_suite asan "$asan_skip" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLIMB_SANITIZE=ON
