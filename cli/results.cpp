@@ -80,9 +80,13 @@ const std::vector<std::string> kResultFiles = {"runs.csv", "grasps.csv", "meta.j
 }  // namespace
 
 std::vector<std::string> runs_columns() {
-    std::vector<std::string> c = {"run_id", "wall", "wall_file", "wall_hash", "robot", "solver", "solver_version", "integrator"};
+    std::vector<std::string> c = {"run_id", "wall", "wall_file", "wall_hash"};
+    // The wall's route (walls/README.md `route`), empty for a wall that is no route.
+    for (const char* name : {"grade", "grade_index", "problem_id"}) c.push_back(name);
+    for (const char* name : {"robot", "solver", "solver_version", "integrator"}) c.push_back(name);
     for (const ParameterInfo& p : parameters()) c.push_back(p.name);
-    for (const char* name : {"seed", "repeat", "climbed", "climb_time_s", "best_height_m", "n_grasps", "limbs",
+    for (const char* name : {"seed", "repeat", "climbed", "climb_time_s", "best_height_m", "plannable",
+                             "planned_moves", "plan_sequences", "n_grasps", "limbs",
                              "hold_sequences", "support_min", "support_ge2_frac", "support_ge3_frac", "downward_regrasps",
                              "max_limbs_in_flight", "lost_support_s", "start_residuals_m", "start_off_holds", "floor_depth_m",
                              "floor_plan_depth_m", "floor_violation_s", "updates", "solver_failures", "first_failure", "iterations_mean",
@@ -108,12 +112,18 @@ std::vector<std::string> runs_row(const RunRecord& r) {
     const auto& m = r.result.metrics;
     const auto& t = r.result.solve_time;
     const bool error = r.status == "error";
-    std::vector<std::string> row = {s.run_id, s.wall ? s.wall->name : "", s.wall_file, s.wall_hash, s.robot, s.solver,
-                                    r.solver_version, s.integrator};
+    std::vector<std::string> row = {s.run_id, s.wall ? s.wall->name : "", s.wall_file, s.wall_hash};
+    const climb::walls::Route* route = s.wall && s.wall->route ? &*s.wall->route : nullptr;
+    row.push_back(route ? route->grade : "");
+    row.push_back(route && route->grade_index ? std::to_string(*route->grade_index) : "");
+    row.push_back(route ? std::to_string(route->problem_id) : "");
+    row.insert(row.end(), {s.robot, s.solver, r.solver_version, s.integrator});
     row.insert(row.end(), r.parameter_values.begin(), r.parameter_values.end());
     std::string limbs, sequences;
     for (std::size_t k = 0; k < r.limb_names.size(); ++k) limbs += (k ? ";" : "") + r.limb_names[k];
     for (std::size_t k = 0; k < m.hold_sequence.size(); ++k) sequences += (k ? ";" : "") + join(m.hold_sequence[k], ' ');
+    std::string plan_sequences;  // the same format: the two read side by side
+    for (std::size_t k = 0; k < r.plan.sequences.size(); ++k) plan_sequences += (k ? ";" : "") + join(r.plan.sequences[k], ' ');
     const bool ran = r.result.updates > 0;
     // A run that ended at its start (a start in the floor) has a plant depth but no plans.
     const bool started = ran || r.result.status == "floor_violated";
@@ -122,7 +132,9 @@ std::vector<std::string> runs_row(const RunRecord& r) {
         residuals += (k ? ";" : "") + num(std::round(r.result.start_residuals[k] * 1e4) / 1e4);
     const std::vector<std::string> rest = {
         std::to_string(s.seed), std::to_string(s.repeat), m.climbed ? "true" : "false",
-        m.climbed ? time_num(m.climb_time) : "", ran ? num(m.best_height) : "", ran ? std::to_string(m.grasps.size()) : "",
+        m.climbed ? time_num(m.climb_time) : "", ran ? num(m.best_height) : "",
+        r.plan.verdict == "climbable" ? "true" : r.plan.verdict == "unclimbable" ? "false" : "",
+        r.plan.moves >= 0 ? std::to_string(r.plan.moves) : "", plan_sequences, ran ? std::to_string(m.grasps.size()) : "",
         limbs, sequences, ran ? std::to_string(m.support_min) : "", ran ? num(m.share_support_ge2) : "",
         ran ? num(m.share_support_ge3) : "", ran ? std::to_string(m.downward_regrasps) : "",
         ran ? std::to_string(m.max_limbs_in_flight) : "", time_num(r.result.lost_support_time), residuals,

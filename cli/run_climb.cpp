@@ -19,11 +19,20 @@ std::vector<WallHold> solver_wall(const climb::walls::Wall& wall) {
     return holds;
 }
 
+std::vector<int> wall_finish_holds(const climb::walls::Wall& wall) {
+    std::vector<int> finish;
+    for (int id : wall.finish)
+        for (std::size_t i = 0; i < wall.holds.size(); ++i)
+            if (wall.holds[i].id == id) finish.push_back(static_cast<int>(i));
+    return finish;
+}
 
-RunRecord run_climb(const RunSpec& spec) {
-    const auto begin = std::chrono::steady_clock::now();
+RunRecord run_climb(const RunSpec& spec, PlanCache* plans) {
     RunRecord rec;
     rec.spec = spec;
+    // Before the climb, outside run_s (the yardstick is the wall's, not the run's).
+    rec.plan = plans ? plans->get(spec) : cached_plan_cell(spec);
+    const auto begin = std::chrono::steady_clock::now();
     rec.parameter_values.assign(parameters().size(), "");
     try {
         const climb_model* m = climb_model_find(spec.robot.c_str());
@@ -39,6 +48,7 @@ RunRecord run_climb(const RunSpec& spec) {
         o.climb.seed = spec.seed;
         o.climb.record_trace = spec.trace;
         o.climb.start_holds = wall_start_holds(wall, *m);
+        o.climb.finish_holds = wall_finish_holds(wall);
         // The wall's extent (walls/README.md: the floor y = 0; with edges=wall also
         // x in [-width/2, width/2]).
         const double edge = o.wall_edges ? wall.width / 2 : HUGE_VAL;

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "reports/document.h"
+#include "reports/grades.h"
 #include "reports/plots.h"
 #include "reports/statistics.h"
 
@@ -44,8 +45,14 @@ struct WallRow {
 }  // namespace
 
 std::vector<std::string> configuration_labels(const Results& res) {
-    std::set<std::string> robots, integrators;
-    for (const Run& r : res.runs) robots.insert(r.robot), integrators.insert(r.integrator);
+    // The robot makes a configuration only when some wall is climbed by more than one:
+    // a wall that names its robot (a MoonBoard route's patent10_board) is, like its
+    // goal_height, the wall's, and its runs share the other walls' columns.
+    std::map<std::string, std::set<std::string>> robots_of_wall;
+    std::set<std::string> integrators;
+    for (const Run& r : res.runs) robots_of_wall[r.wall + "\x1f" + r.wall_hash].insert(r.robot), integrators.insert(r.integrator);
+    bool robot_varies = false;
+    for (const auto& [wall, robots] : robots_of_wall) robot_varies |= robots.size() > 1;
     // The most common value of each parameter among each solver's runs.
     std::map<std::string, std::map<std::string, std::map<std::string, int>>> counts;
     for (const Run& r : res.runs)
@@ -53,7 +60,7 @@ std::vector<std::string> configuration_labels(const Results& res) {
     std::vector<std::string> labels;
     for (const Run& r : res.runs) {
         std::string label = r.solver;
-        if (robots.size() > 1) label += " " + r.robot;
+        if (robot_varies) label += " " + r.robot;
         if (integrators.size() > 1) label += " " + r.integrator;
         for (const std::string& p : res.parameter_columns) {
             const auto& c = counts[r.solver][p];
@@ -145,7 +152,10 @@ ReportFiles write_report(const ReportOptions& opt) {
     }
 
     {
-        Text toc = plain("Contents: ") + link("summary", "#summary") + plain(" · ") + link("runs", "#runs") + plain(" · ") +
+        Text toc = plain("Contents: ") + link("summary", "#summary") + plain(" · ");
+        // Real routes (walls with a grade) get their own section.
+        if (has_grades(res)) toc = toc + link("grades", "#grades") + plain(" · ");
+        toc = toc + link("runs", "#runs") + plain(" · ") +
                    link("hold choice", "#holds") + plain(" · ") + link("plots", "#plots");
         // `climb compare` may have written its verdict beside this report.
         if (fs::exists(fs::path(out_dir) / "compare.html")) toc = toc + plain(" · ") + link("comparison with the baseline", "compare.html");
@@ -229,6 +239,9 @@ ReportFiles write_report(const ReportOptions& opt) {
                         "Green: the fastest climb of the wall (the highest reach when none climbed); bold timing: the "
                         "wall's lowest median solve time. Click a cell for its run."));
     }
+
+    // --- Walls that carry a grade.
+    if (has_grades(res)) add_grade_section(doc, res, labels, configs);
 
     // --- Every run.
     doc.heading(2, "Runs", "runs");

@@ -44,9 +44,13 @@ if(NOT CLIMB_SANITIZE)
   gtest_discover_tests(climb_alloc_tests DISCOVERY_TIMEOUT 60)
 endif()
 
-# Wall files, wall families and `climb walls`.
-add_executable(climb_wall_tests test_wall_file.cpp test_wall_families.cpp)
-target_compile_definitions(climb_wall_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Wall files, wall families and `climb walls` (the MoonBoard importer too: its real-data
+# test reads the dataset from CLIMB_MOONBOARD_DATA and is skipped, saying so, without it).
+set(CLIMB_MOONBOARD_DATA "${PROJECT_SOURCE_DIR}/walls/moonboard2016" CACHE PATH
+    "Folder of holds_moonboard2016.csv and problems_moonboard2016.csv (the importer's real-data test)")
+add_executable(climb_wall_tests test_wall_file.cpp test_wall_families.cpp test_moonboard_import.cpp)
+target_compile_definitions(climb_wall_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           CLIMB_MOONBOARD_DATA="${CLIMB_MOONBOARD_DATA}")
 target_link_libraries(climb_wall_tests PRIVATE climb_walls GTest::gtest GTest::gtest_main)
 gtest_discover_tests(climb_wall_tests DISCOVERY_TIMEOUT 60)
 
@@ -58,8 +62,12 @@ target_link_libraries(climb_cli_tests PRIVATE climb_cli GTest::gtest GTest::gtes
 add_dependencies(climb_cli_tests climb)
 # `climb --images` renders through OSMesa, whose framebuffers are never freed (see
 # lsan_osmesa.supp): the same suppressions for the binary these tests run.
+# Every `climb` these tests run plans its wall (runs.csv's plannable): through one plan
+# cache for the suite (cli/plan_cache.h), each wall is planned once per build.
+set(CLIMB_TEST_PLAN_CACHE "CLIMB_PLAN_CACHE=set:${CMAKE_CURRENT_BINARY_DIR}/plan_cache")
 gtest_discover_tests(climb_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
-  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp:print_suppressions=0")
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp:print_suppressions=0"
+  ENVIRONMENT_MODIFICATION "${CLIMB_TEST_PLAN_CACHE}")
 
 # What `climb` says about itself (--version, run --help) and the progress bar's line.
 add_executable(climb_cli_help_tests test_cli_help.cpp test_progress.cpp)
@@ -81,9 +89,16 @@ gtest_discover_tests(climb_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 # Reports and `climb compare`: the statistics, then both commands on results folders made
 # by the built `climb` binary. libxml2's HTML parser checks the HTML they write.
 find_package(LibXml2 REQUIRED)
-add_executable(climb_reports_tests test_mann_whitney.cpp test_compare.cpp test_reports.cpp)
+add_executable(climb_reports_tests test_mann_whitney.cpp test_compare.cpp test_reports.cpp test_grades.cpp)
 target_compile_definitions(climb_reports_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            CLIMB_BINARY="$<TARGET_FILE:climb>")
 target_link_libraries(climb_reports_tests PRIVATE climb_reports LibXml2::LibXml2 GTest::gtest GTest::gtest_main)
 add_dependencies(climb_reports_tests climb)
-gtest_discover_tests(climb_reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(climb_reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+  ENVIRONMENT_MODIFICATION "${CLIMB_TEST_PLAN_CACHE}")
+
+# The reachability planner: hand-made walls with known answers, and bundled walls.
+add_executable(climb_planner_tests test_planner.cpp)
+target_compile_definitions(climb_planner_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(climb_planner_tests PRIVATE climb_cli GTest::gtest GTest::gtest_main Threads::Threads)
+gtest_discover_tests(climb_planner_tests DISCOVERY_TIMEOUT 60)

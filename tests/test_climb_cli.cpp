@@ -23,6 +23,7 @@
 
 #include "cli/csv.h"
 #include "cli/results.h"
+#include "cli/wall_file.h"
 
 extern char** environ;
 
@@ -119,10 +120,11 @@ std::vector<std::string> untimed(const std::string& runs) {
 // The key columns the issue fixes, by name, all present in the documented schema.
 TEST(ClimbCli, RunsCsvHasTheDocumentedKeyColumns) {
     const std::vector<std::string> cols = climb::cli::runs_columns();
-    for (const char* key : {"run_id", "wall", "wall_hash", "robot", "solver", "solver_version", "integrator", "seed",
+    for (const char* key : {"run_id", "wall", "wall_hash", "grade", "grade_index", "problem_id", "robot", "solver",
+                            "solver_version", "integrator", "seed",
                             "climbed", "climb_time_s", "best_height_m", "n_grasps", "solve_ms_mean", "solve_ms_median",
                             "solve_ms_p95", "solve_ms_max", "rt_factor", "release", "support_min", "support_ge3_frac",
-                            "downward_regrasps", "status", "error"})
+                            "downward_regrasps", "plannable", "planned_moves", "plan_sequences", "status", "error"})
         EXPECT_NE(std::find(cols.begin(), cols.end(), key), cols.end()) << key;
     EXPECT_EQ(std::set<std::string>(cols.begin(), cols.end()).size(), cols.size()) << "a column name twice";
 }
@@ -147,6 +149,10 @@ TEST(ClimbCli, RunClimbsTheGridWall) {
     EXPECT_EQ(row.at("support_min"), "3");
     EXPECT_EQ(row.at("downward_regrasps"), "0");
     EXPECT_EQ(row.at("error"), "");
+    // The reachability planner's yardstick for the wall and robot.
+    EXPECT_EQ(row.at("plannable"), "true");
+    EXPECT_TRUE(is_number(row.at("planned_moves")));
+    EXPECT_FALSE(row.at("plan_sequences").empty());
     // Its grasps, per-update solve times and trace.
     const auto grasps = rows_of(dir + "/out/grasps.csv");
     EXPECT_EQ(std::to_string(grasps.size()), row.at("n_grasps"));
@@ -161,6 +167,60 @@ TEST(ClimbCli, RunClimbsTheGridWall) {
     const nlohmann::json meta = nlohmann::json::parse(slurp(dir + "/out/meta.json"));
     for (const char* k : {"climbmpc_version", "git_revision", "compiler", "cxx_flags", "cpu", "start_time", "end_time"})
         EXPECT_TRUE(meta.contains(k)) << k;
+}
+
+TEST(ClimbCli, PlanPrintsTheVerdictAndExitsZeroEitherWay) {
+    const std::string dir = scratch("plan");
+    const Result ok = run_climb_binary("plan " + quote(wall("ladder")) + " " + quote(wall("too_sparse")), dir);
+    ASSERT_EQ(ok.code, 0) << ok.err;
+    EXPECT_NE(ok.out.find("climbable in"), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("unclimbable"), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("right_foot"), std::string::npos) << "limb names in the sequence";
+    EXPECT_NE(ok.out.find("highest waist"), std::string::npos) << ok.out;
+    EXPECT_EQ(run_climb_binary("plan " + quote(dir + "/no_such_wall.yaml"), dir).code, 2);
+    EXPECT_EQ(run_climb_binary("plan " + quote(wall("ladder")) + " --robot no_such_robot", dir).code, 2);
+}
+
+// runs.csv plan_sequences: the planner's holds per limb, start hold first, formatted as
+// hold_sequences. A climbable wall and a short run (the plan is the wall's, not the run's).
+TEST(ClimbCli, RunWritesThePlannersHoldSequencesForAClimbableWall) {
+    const std::string dir = scratch("plan_sequences");
+    const Result r = run_climb_binary("run --wall " + quote(wall("ladder")) +
+                                          " --set time_limit=0.5 --set dt_ctrl=0.05 --out " + quote(dir + "/out"),
+                                      dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const CsvFile f = read_csv(dir + "/out/runs.csv");
+    const auto& cols = f.rows.at(0);
+    const auto at = std::find(cols.begin(), cols.end(), "plan_sequences");
+    ASSERT_NE(at, cols.end());
+    EXPECT_EQ(*(at - 1), "planned_moves") << "right after planned_moves";
+    const auto runs = rows_of(dir + "/out/runs.csv");
+    ASSERT_EQ(runs.size(), 1u);
+    const auto& row = runs[0];
+    ASSERT_EQ(row.at("plannable"), "true");
+    const std::vector<std::string> limbs = climb::cli::split_list(row.at("limbs"), ';');
+    const std::vector<std::string> seqs = climb::cli::split_list(row.at("plan_sequences"), ';');
+    ASSERT_EQ(seqs.size(), limbs.size()) << row.at("plan_sequences");
+    // Per limb its start hold and one hold per move it makes, each strictly higher (the
+    // planner's rule): as many holds as limbs plus moves.
+    const climb::walls::Wall w = climb::walls::load_wall(wall("ladder"));
+    std::map<int, double> height;
+    for (const auto& h : w.holds) height[h.id] = h.y;
+    std::size_t holds = 0;
+    for (const std::string& s : seqs) {
+        std::istringstream in(s);
+        std::vector<int> ids;
+        for (int id; in >> id;) ids.push_back(id);
+        ASSERT_FALSE(ids.empty()) << "every limb has its start hold";
+        for (std::size_t j = 0; j < ids.size(); ++j) {
+            ASSERT_TRUE(height.count(ids[j])) << "hold " << ids[j] << " is on the wall";
+            if (j) {
+                EXPECT_GT(height[ids[j]], height[ids[j - 1]]) << s;
+            }
+        }
+        holds += ids.size();
+    }
+    EXPECT_EQ(std::to_string(holds - limbs.size()), row.at("planned_moves"));
 }
 
 TEST(ClimbCli, SweepCsvParsesWithTypedColumns) {
@@ -182,6 +242,9 @@ TEST(ClimbCli, SweepCsvParsesWithTypedColumns) {
                               "solve_ms_median", "solve_ms_p95", "solve_ms_max", "rt_factor", "dt_ctrl", "seed"})
             EXPECT_TRUE(is_number(row.at(c))) << c << " = '" << row.at(c) << "'";
         EXPECT_EQ(row.at("dt_ctrl"), "0.05");
+        EXPECT_TRUE(row.at("plannable") == "true" || row.at("plannable") == "false" || row.at("plannable").empty());
+        EXPECT_EQ(row.at("planned_moves").empty(), row.at("plannable") != "true");
+        EXPECT_EQ(row.at("plan_sequences").empty(), row.at("plannable") != "true");
         EXPECT_EQ(row.at("wall_hash").size(), 16u);
         EXPECT_NE(row.at("status"), "error") << row.at("error");
     }
@@ -327,6 +390,34 @@ TEST(ClimbCli, BadSweepFilesAndParametersAreBadInput) {
     EXPECT_FALSE(fs::exists(dir + "/out/runs.csv"));
 }
 
+// A MoonBoard route's row carries its grade and problem id (a wall without a route: empty).
+// Two seconds of it: the columns are the point, not the climb.
+TEST(ClimbCli, RunsCsvCarriesTheRoutesGradeAndProblemId) {
+    const std::string dir = scratch("route_columns");
+    std::ofstream(dir + "/sweep.yaml") << "walls: [" << wall("moonboard_29901") << ", " << wall("too_sparse")
+                                       << "]\nsolvers: [rti]\nparameters: {dt_ctrl: 0.05, time_limit: 1}\n";
+    const Result r = run_climb_binary("sweep " + quote(dir + "/sweep.yaml") + " -j 1 --out " + quote(dir + "/out"), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto runs = rows_of(dir + "/out/runs.csv");
+    ASSERT_EQ(runs.size(), 2u);
+    EXPECT_EQ(runs[0].at("wall"), "moonboard_29901");
+    EXPECT_EQ(runs[0].at("grade"), "6C");
+    EXPECT_EQ(runs[0].at("grade_index"), "5");
+    EXPECT_EQ(runs[0].at("problem_id"), "29901");
+    EXPECT_EQ(runs[0].at("status"), "not_climbed");
+    for (const char* c : {"grade", "grade_index", "problem_id"}) EXPECT_EQ(runs[1].at(c), "") << c;
+    // A sweep that names no robot runs each wall with its own: the MoonBoard route's
+    // patent10_board, the wall that names none patent10.
+    EXPECT_EQ(runs[0].at("robot"), "patent10_board");
+    EXPECT_EQ(runs[1].at("robot"), "patent10");
+    // So does `climb run`, unless told otherwise.
+    const std::string args = " --wall " + quote(wall("moonboard_29901")) + " --set dt_ctrl=0.1 --set time_limit=0.2 --out ";
+    ASSERT_EQ(run_climb_binary("run" + args + quote(dir + "/own"), dir).code, 0);
+    EXPECT_EQ(rows_of(dir + "/own/runs.csv")[0].at("robot"), "patent10_board");
+    ASSERT_EQ(run_climb_binary("run --robot patent10" + args + quote(dir + "/told"), dir).code, 0);
+    EXPECT_EQ(rows_of(dir + "/told/runs.csv")[0].at("robot"), "patent10");
+}
+
 // The wall too sparse to climb: a failure within its time limit, not a hang or an error.
 TEST(ClimbCli, TheUnclimbableWallFailsWithinItsTimeLimit) {
     const std::string dir = scratch("too_sparse");
@@ -460,4 +551,40 @@ TEST(ClimbCli, AStartInTheFloorEndsTheRunFloorViolated) {
     EXPECT_EQ(lifted[0].at("status"), "not_climbed");  // 0.5 s is no climb, but nothing in the floor
     EXPECT_EQ(lifted[0].at("floor_violation_s"), "");
     EXPECT_LT(std::stod(lifted[0].at("floor_depth_m")), 0.005);
+}
+
+// CLIMB_PLAN_CACHE keeps a wall's plan across processes: the second run reads the file
+// the first wrote (here doctored, to show that it is read and not planned again); a file
+// that does not read is planned again and rewritten.
+TEST(ClimbCli, ThePlanCacheIsReadAcrossRunsAndAnUnreadableEntryIsPlannedAgain) {
+    const std::string dir = scratch("plan_cache");
+    const std::string cache = dir + "/cache";
+    const std::string args = " --wall " + quote(wall("ladder")) + " --set dt_ctrl=0.1 --set time_limit=0.2 --out ";
+    const std::string env = "CLIMB_PLAN_CACHE=" + quote(cache) + " ";
+    auto run = [&](const std::string& out) {
+        const std::string cmd = env + quote(kClimb) + " run" + args + quote(dir + "/" + out) + " >/dev/null 2>&1 </dev/null";
+        EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+        return rows_of(dir + "/" + out + "/runs.csv").at(0);
+    };
+    const auto first = run("first");
+    EXPECT_EQ(first.at("plannable"), "true");
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(cache)) files.push_back(e.path());
+    ASSERT_EQ(files.size(), 1u);
+    EXPECT_EQ(files[0].filename().string().rfind("patent10-" + first.at("wall_hash") + "-", 0), 0u) << files[0];
+    EXPECT_EQ(slurp(files[0].string()).rfind("climbmpc plan 2\nclimbable " + first.at("planned_moves") + "\n", 0), 0u);
+    std::ofstream(files[0], std::ios::trunc) << "climbmpc plan 2\nunclimbable -1\n";
+    const auto doctored = run("second");
+    EXPECT_EQ(doctored.at("plannable"), "false") << "read from the cache";
+    EXPECT_EQ(doctored.at("planned_moves"), "");
+    EXPECT_EQ(doctored.at("plan_sequences"), "");
+    std::ofstream(files[0], std::ios::trunc) << "not a plan\n";
+    const auto again = run("third");
+    EXPECT_EQ(again.at("plannable"), "true");
+    EXPECT_EQ(again.at("planned_moves"), first.at("planned_moves"));
+    EXPECT_EQ(again.at("plan_sequences"), first.at("plan_sequences"));
+    EXPECT_FALSE(first.at("plan_sequences").empty());
+    EXPECT_EQ(slurp(files[0].string()).rfind("climbmpc plan 2\nclimbable ", 0), 0u) << "rewritten";
+    // Read back from the cache, the sequences are the planner's own.
+    EXPECT_EQ(run("fourth").at("plan_sequences"), first.at("plan_sequences"));
 }
