@@ -1,0 +1,76 @@
+// The release rules (solver/release/) on their own, one update at a time: what they
+// write into the OCP (hold masks, the guide well) for a given measured state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "reference_scenario.h"
+#include "solver/climb_options.h"
+#include "solver/ocp.h"
+#include "solver/release/release_rule.h"
+#include "solver/start_pose.h"
+
+namespace {
+
+using namespace climb::solver;
+using climb::test_scenario::grid_wall;
+
+struct RuleAtStart {
+    const climb_model* m = climb_model_find("patent10");
+    std::vector<WallHold> wall = grid_wall();
+    ClimbOptions o;
+    Ocp ocp;
+    std::vector<double> x, tips, qh;
+
+    explicit RuleAtStart(double guide_step) {
+        o.guide_step = guide_step;
+        ocp = reference_ocp(*m);
+        for (const WallHold& h : wall) ocp.holds.insert(ocp.holds.end(), {h.x, h.y, h.s, static_cast<double>(h.mask)});
+        x = fit_start_pose(*m, wall, {}, true).x;
+        tips.resize(2 * m->ntips);
+        m->tips(x.data(), tips.data());
+        qh.assign(m->ntips + 1, 0.0);
+    }
+};
+
+// With guide_step, the limb that lets go gets one more well in the OCP, for it alone:
+// guide_step from its tip on the way to the nearest hold its field offers (0.3 m off on
+// the grid, beyond the reach of that hold's own 0.1 m well); without, no extra hold.
+TEST(ArbitratedRelease, GuideWellLiesGuideStepTowardsTheNearestOfferedHold) {
+    RuleAtStart s(0.1);
+    ASSERT_NE(s.m, nullptr);
+    const auto rule = make_release_rule("arbitrated", *s.m, s.wall, s.o);
+    rule->start({0.0, s.x.data(), s.tips.data(), s.qh.data()}, s.ocp);
+    ASSERT_EQ(s.ocp.n_holds(), static_cast<int>(s.wall.size()) + 1);
+    // Every Qh equal: the lowest tip lets go (a foot), from the start on.
+    rule->update({0.01, s.x.data(), s.tips.data(), s.qh.data()}, s.ocp);
+    const int k = rule->flying();
+    ASSERT_GE(k, 2) << "a foot";
+    const double* g = &s.ocp.holds[s.wall.size() * CLIMB_HOLD_STRIDE];
+    EXPECT_EQ(static_cast<unsigned>(g[3]), 1u << k) << "the guide is the moving limb's only";
+    const double tx = s.tips[2 * k], ty = s.tips[2 * k + 1];
+    EXPECT_NEAR(std::hypot(g[0] - tx, g[1] - ty), s.o.guide_step, 1e-12);
+    // On the segment from the tip to the nearest hold in the limb's field.
+    int nearest = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < s.wall.size(); ++j) {
+        if (!((static_cast<unsigned>(s.ocp.holds[j * CLIMB_HOLD_STRIDE + 3]) >> k) & 1u)) continue;
+        const double d = std::hypot(s.wall[j].x - tx, s.wall[j].y - ty);
+        if (d < best) best = d, nearest = static_cast<int>(j);
+    }
+    ASSERT_GE(nearest, 0);
+    EXPECT_GT(best, s.o.guide_step);
+    const double f = s.o.guide_step / best;
+    EXPECT_NEAR(g[0], tx + f * (s.wall[nearest].x - tx), 1e-12);
+    EXPECT_NEAR(g[1], ty + f * (s.wall[nearest].y - ty), 1e-12);
+    EXPECT_EQ(g[2], s.wall[nearest].s);
+
+    RuleAtStart off(0.0);
+    const auto plain = make_release_rule("arbitrated", *off.m, off.wall, off.o);
+    plain->start({0.0, off.x.data(), off.tips.data(), off.qh.data()}, off.ocp);
+    EXPECT_EQ(off.ocp.n_holds(), static_cast<int>(off.wall.size()));
+}
+
+}  // namespace
