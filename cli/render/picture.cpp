@@ -346,9 +346,15 @@ Image ClimbPainter::draw(const View& v) {
     const std::string solver = s.get("solver") + (s.get("solver_version").empty() ? "" : " " + s.get("solver_version"));
     text(panel_x0, y, wall.name, fs(v.frame ? 20 : 26), kTextColor, 0, 0, true);
     y += fs(v.frame ? 20 : 26) * 1.25;
+    // A route's goal is a hand on a finish hold (the wall's `finish`), not the waist's height.
+    std::string finish;
+    for (int id : wall.finish) finish += (finish.empty() ? "" : ", ") + std::to_string(id);
     const std::string verdict =
-        s.climbed ? "REACHED THE GOAL in " + fixed(s.climb_time, 1) + " s"
-                  : "DID NOT REACH THE GOAL: best waist height " + fixed(s.best_height, 2) + " m of " + fixed(s.goal_height, 2) + " m";
+        !finish.empty()
+            ? (s.climbed ? "FINISHED (a hand on hold " + finish + ") in " + fixed(s.climb_time, 1) + " s"
+                         : "NOT FINISHED (hold " + finish + "): best waist height " + fixed(s.best_height, 2) + " m")
+        : s.climbed ? "REACHED THE GOAL in " + fixed(s.climb_time, 1) + " s"
+                    : "DID NOT REACH THE GOAL: best waist height " + fixed(s.best_height, 2) + " m of " + fixed(s.goal_height, 2) + " m";
     if (v.frame) {
         const double waist = s.trace[i_now].joints.empty() ? 0.0 : s.trace[i_now].joints[0].y;
         text(panel_x0, y, "t = " + fixed(t_now, 1) + " s   waist at " + fixed(waist, 2) + " m (goal " + fixed(s.goal_height, 2) + " m)",
