@@ -12,6 +12,7 @@
 #include "cli/wall_file.h"
 #include "climbmpc/model.h"
 #include "solver/planner/reachability.h"
+#include "solver/planner/stance_ik.h"
 
 namespace {
 
@@ -79,6 +80,40 @@ TEST(Planner, RefusesAGapJustBeyondTheWaist) {
     const PlanResult near = plan(patent10(), wall, from_start(1.05));
     ASSERT_EQ(near.verdict, Verdict::Climbable);
     EXPECT_EQ(near.moves, 2);
+}
+
+// The waist's raise finds (within about 3 cm) the highest waist of a stance whose
+// bound is the legs' reach: moonboard_29901's start on patent10_board, the feet on
+// the kickboard at (+-0.2, 0), the hands at (-0.2, 1.37) and (-0.6, 1.17). With the
+// tips within the IK's dead zone (r_grasp / 2) of the feet's holds the hips are at
+// most sqrt(1.025^2 - 0.2^2) = 1.005 m up, the waist 0.125 m above: 1.13 m. The
+// raise before (a linear pull against a penalty, 60 iterations) stopped at 0.98 m,
+// so no foot could take the freed start hold C5 at 1.17 m.
+TEST(Planner, RaiseFindsTheHighestWaist) {
+    const climb_model& m = *climb_model_find("patent10_board");
+    StanceIk ik(m, StanceIkOptions{});
+    const double targets[] = {-0.2, 1.37, -0.6, 1.17, 0.2, 0.0, -0.2, 0.0};
+    const std::vector<double> all(m.ntips, 1.0);
+    std::vector<double> x(m.x_nominal, m.x_nominal + m.nx);
+    ASSERT_TRUE(ik.solve(targets, all.data(), x));
+    const double y = ik.raise_waist(targets, x);
+    EXPECT_TRUE(ik.holds(targets, all.data(), x));
+    EXPECT_DOUBLE_EQ(y, x[m.nlinks + 1]);
+    EXPECT_GT(y, 1.10);
+    EXPECT_LT(y, 1.175) << "the tips' bound: a foot's hold + its path to the waist + r_grasp";
+}
+
+// A start low on the wall: both hands on one hold 0.57 m up, the feet on the floor
+// (MoonBoard problem 133992's start on patent10_board). The pose exists with the
+// waist well below the holds' centroid; the IK from the closed loop's fit and
+// from the nominal pose over the centroid misses it.
+TEST(Planner, LowStartHasAPose) {
+    const std::vector<WallHold> wall = {{0, 0.2, 0.57, 0.8, 0xF}, {1, -0.2, 0.0, 0.5, RF | LF}, {2, 0.2, 0.0, 0.5, RF | LF}};
+    PlanOptions o;
+    o.start = {0, 0, 2, 1};
+    o.finish = {0};
+    const PlanResult r = plan(*climb_model_find("patent10_board"), wall, o);
+    EXPECT_TRUE(r.start_feasible);
 }
 
 // Finish holds: the goal is a hand on one of them, not the waist's height.

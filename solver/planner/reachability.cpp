@@ -222,7 +222,8 @@ int Search::estimate(const std::vector<int>& holds) const {
 }
 
 // The start stance's pose: the closed loop's own start fit (lifted out of the
-// floor), else the IK from it and from the nominal pose moved under the holds.
+// floor), else the IK from it, from the nominal pose moved under the holds, and
+// from that pose moved up or down.
 bool Search::start_pose(const std::vector<int>& holds, std::vector<double>& x) {
     set_targets(holds);
     if (ik_.holds(targets_.data(), weights_.data(), x)) return true;
@@ -236,6 +237,15 @@ bool Search::start_pose(const std::vector<int>& holds, std::vector<double>& x) {
         seed[wy_] += (targets_[2 * k + 1] - tips[2 * k + 1]) / nt_;
     }
     if (ik_.solve(targets_.data(), weights_.data(), seed)) return x = seed, true;
+    // That seed raised or lowered: the IK from one seed is local, and a start low
+    // on the wall (MoonBoard starts at 0.57 m with the feet on the floor) needs the
+    // waist well below the centroid's (a stance with no pose in reach of the seeds
+    // but one was refused on 11 of the 262 MoonBoard walls, 4 of them needlessly).
+    for (const double dy : {-0.2, -0.4, -0.6, -0.8, 0.2, 0.4}) {
+        std::vector<double> moved = seed;
+        moved[wy_] += dy;
+        if (ik_.solve(targets_.data(), weights_.data(), moved)) return x = moved, true;
+    }
     return false;
 }
 

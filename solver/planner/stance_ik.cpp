@@ -11,21 +11,29 @@ namespace {
 using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic>;
 using Vec = Eigen::VectorXd;
 
-// The raise's penalty weight: the tips then overshoot their 0.9 r_grasp bound by
-// about 1 / (2 mu) m, far inside r_grasp.
-constexpr double kRaisePenalty = 1e3;
-constexpr double kRaiseBound = 0.9;  // x r_grasp: where the raise's penalty starts
+// The raise (raise_waist): the waist held this far above the best pose so far,
+// the step halved when that does not hold, down to the tolerance; while held,
+// the waist's row weighs kRaiseHold per m^2 (the tips' 1 per m^2: a near-constraint).
+constexpr double kRaiseStep = 0.08;       // m
+constexpr double kRaiseTolerance = 0.01;  // m
+constexpr double kRaiseHold = 1e2;
 
 }  // namespace
 
 StanceIk::StanceIk(const climb_model& m, const StanceIkOptions& o)
     : m_(m), o_(o), nt_(m.ntips), nq_(m.nq), np_(m.nlinks + 1), tips_(2 * m.ntips), J_(2 * m.ntips * m.nx),
       pts_(2 * (m.nlinks + 1)), Jp_(2 * (m.nlinks + 1) * m.nx), trial_(m.nx), H_(m.nq, m.nq), g_(m.nq), step_(m.nq),
-      ldlt_(m.nq) {}
+      ldlt_(m.nq) {
+    for (int k = 0; k < nt_; ++k) {
+        double w = 0.0;
+        for (int l = m.tip_link[k]; l >= 0; l = m.link_parent[l]) w += m.link_length[l];
+        to_waist_.push_back(w);
+    }
+}
 
 double StanceIk::residual(const double* targets, const double* weights, double r0, double pull,
                           const std::vector<double>& x, std::vector<double>* r, std::vector<double>* Jr) {
-    const int rows = 2 * nt_ + np_ + m_.nlinks;
+    const int rows = 2 * nt_ + np_ + m_.nlinks + 1;
     m_.tips(x.data(), tips_.data());
     m_.link_points(x.data(), pts_.data());
     if (Jr) {
@@ -72,6 +80,13 @@ double StanceIk::residual(const double* targets, const double* weights, double r
             if (Jr) jr(2 * nt_ + np_ + i, i) = sp;
         }
     }
+    // raise_waist's row: the waist no lower than waist_goal_ (off: NaN).
+    const int wy = m_.nlinks + 1;
+    if (!std::isnan(waist_goal_) && x[wy] < waist_goal_) {
+        const double sw = std::sqrt(kRaiseHold);
+        (*r)[rows - 1] = sw * (x[wy] - waist_goal_);
+        if (Jr) jr(rows - 1, wy) = sw;
+    }
     for (double v : *r) f += v * v;
     return f;
 }
@@ -94,7 +109,7 @@ bool StanceIk::holds(const double* targets, const double* weights, const std::ve
 }
 
 bool StanceIk::solve(const double* targets, const double* weights, std::vector<double>& x, double stall) {
-    const int rows = 2 * nt_ + np_ + m_.nlinks;
+    const int rows = 2 * nt_ + np_ + m_.nlinks + 1;
     const double r0 = o_.dead_zone * o_.r_grasp;
     std::vector<double> r, Jr, rt;
     double f = residual(targets, weights, r0, o_.pull, x, &r, &Jr);
@@ -139,55 +154,34 @@ bool StanceIk::solve(const double* targets, const double* weights, std::vector<d
     return holds(targets, weights, x);
 }
 
+// Continuation: the waist held at least kRaiseStep above the best holding pose
+// found (solve with the waist's row), from that pose; a step that does not hold
+// is halved, down to kRaiseTolerance. Every pose kept holds, so the result is a
+// lower bound of the highest waist, within about kRaiseTolerance of a local
+// maximum. The raise before (a linear pull on the waist against a penalty on the
+// tips, 60 Levenberg-Marquardt iterations) crept up a few mm per iteration as
+// the limbs neared full extension and stopped 0.1-0.3 m short: on the MoonBoard
+// walls a foot's higher hold then stayed above the waist (the foot rule) and the
+// feet never left the kickboard (tests/test_planner.cpp, RaiseFindsTheHighestWaist).
 double StanceIk::raise_waist(const double* targets, std::vector<double>& x) {
-    const int rows = 2 * nt_ + np_ + m_.nlinks, wy = m_.nlinks + 1;
+    const int wy = m_.nlinks + 1;
     const std::vector<double> all(nt_, 1.0);
-    const double r1 = kRaiseBound * o_.r_grasp, mu = kRaisePenalty;
-    std::vector<double> best = x, r, Jr, rt;
-    double best_y = holds(targets, all.data(), x) ? x[wy] : -HUGE_VAL;
-    // F = -waist_y + mu |tips beyond r1, floor|^2: a linear pull up against the
-    // holds' penalty; every holding iterate is a lower bound of the true maximum.
-    auto F = [&](const std::vector<double>& at, std::vector<double>* rr, std::vector<double>* JJ) {
-        return -at[wy] + mu * residual(targets, all.data(), r1, 0.0, at, rr, JJ);
-    };
-    double f = F(x, &r, &Jr), damping = 1e-3;
-    for (int it = 0; it < o_.raise_iterations && damping < 1e8; ++it) {
-        const Eigen::Map<const Mat> A(Jr.data(), rows, nq_);
-        const Eigen::Map<const Vec> rv(r.data(), rows);
-        Mat& H = H_;
-        Vec& g = g_;
-        H.noalias() = (2 * mu) * A.transpose().lazyProduct(A);
-        g.noalias() = (2 * mu) * A.transpose().lazyProduct(rv);
-        g[wy] -= 1.0;
-        for (int i = 0; i < nq_; ++i)
-            if ((x[i] <= m_.x_lower[i] && g[i] > 0) || (x[i] >= m_.x_upper[i] && g[i] < 0)) {
-                H.row(i).setZero();
-                H.col(i).setZero();
-                H(i, i) = 1.0;
-                g[i] = 0.0;
-            }
-        H.diagonal().array() += damping;
-        ldlt_.compute(H);
-        const Vec& step = step_ = -ldlt_.solve(g);
-        H.diagonal().array() -= damping;
-        trial_ = x;
-        for (int i = 0; i < nq_; ++i) trial_[i] = std::clamp(x[i] + step[i], m_.x_lower[i], m_.x_upper[i]);
-        const double ft = F(trial_, &rt, nullptr);
-        if (ft < f - 1e-12) {
-            x.swap(trial_);
-            f = F(x, &r, &Jr);
-            damping = std::max(1e-9, damping / 3);
-            if (x[wy] > best_y && holds(targets, all.data(), x)) {
-                best_y = x[wy];
-                best = x;
-            }
-            if (step.lpNorm<Eigen::Infinity>() < 1e-9) break;
-        } else {
-            damping *= 8;
-        }
+    if (!holds(targets, all.data(), x)) return -HUGE_VAL;
+    // No holding pose has the waist above a tip's target + its path to the waist + r_grasp.
+    double bound = HUGE_VAL;
+    for (int k = 0; k < nt_; ++k) bound = std::min(bound, targets[2 * k + 1] + to_waist_[k] + o_.r_grasp);
+    std::vector<double> best = x, trial;
+    double step = kRaiseStep;
+    for (int solves = 0; step >= kRaiseTolerance && best[wy] + step <= bound && solves < o_.raise_iterations; ++solves) {
+        trial = best;
+        waist_goal_ = best[wy] + step;
+        const bool held = solve(targets, all.data(), trial, 1e-4) && trial[wy] >= waist_goal_ - kRaiseTolerance / 2;
+        waist_goal_ = NAN;
+        if (held) best.swap(trial);
+        else step /= 2;
     }
     x = best;
-    return best_y;
+    return x[wy];
 }
 
 }  // namespace climb::solver::planner

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <vector>
 
 #include "climbmpc/model.h"
@@ -24,7 +25,7 @@ struct StanceIkOptions {
     double pull = 1e-3;             // weight of |phi - phi_nominal|^2 (tips: 1 per m^2)
     double lift = 1e3;              // weight of the squared depth below the floor
     int max_iterations = 200;
-    int raise_iterations = 60;      // the waist raise: a lower bound of the highest waist at every step
+    int raise_iterations = 60;      // the waist raise: at most this many solves (each a lower bound of the highest waist)
 };
 
 // Scratch for the solvers (sized once per robot: no allocation per solve).
@@ -42,9 +43,10 @@ public:
     bool solve(const double* targets, const double* weights, std::vector<double>& x, double stall = 1e-4);
 
     // From a pose x that holds `targets` (all tips), the waist raised as far as
-    // every tip staying within r_grasp (and the floor) allows; x is moved to the
-    // highest holding pose found. Returns that waist height (x's own if it is
-    // the highest).
+    // every tip staying within the dead zone (and the floor) allows, to within
+    // about 1 cm of a local maximum; x is moved to the highest holding pose
+    // found. Returns that waist height (x's own if it is the highest; -inf if x
+    // does not hold).
     double raise_waist(const double* targets, std::vector<double>& x);
 
     // Whether every tip with weight > 0 is within r_grasp of its target and the
@@ -59,11 +61,13 @@ private:
     StanceIkOptions o_;
     int nt_, nq_, np_;
     std::vector<double> tips_, J_, pts_, Jp_, trial_;
+    std::vector<double> to_waist_;  // per tip: the lengths of the links from it to the waist (m)
+    double waist_goal_ = NAN;       // raise_waist: the waist held no lower than this (NaN: free)
     Eigen::MatrixXd H_;
     Eigen::VectorXd g_, step_;
     Eigen::LDLT<Eigen::MatrixXd> ldlt_;
 
-    // Stacked residual (tips in their dead zones, floor, pull) and its Jacobian
+    // Stacked residual (tips in their dead zones, floor, pull, the raise's waist) and its Jacobian
     // over the nq configuration coordinates; the sum of squares.
     double residual(const double* targets, const double* weights, double r0, double pull, const std::vector<double>& x,
                     std::vector<double>* r, std::vector<double>* Jr);
