@@ -533,7 +533,18 @@ TEST(ClimbCli, StartOffItsHoldsIsAWarningAndAStrictError) {
 // carries the time and the depth; with the default weight it starts out of the floor.
 TEST(ClimbCli, AStartInTheFloorEndsTheRunFloorViolated) {
     const std::string dir = scratch("floor");
-    const std::string args = " --wall " + quote(wall("grid_low")) + " --set dt_ctrl=0.05 --set time_limit=0.5 --out ";
+    // grid_low's start and its lowest five rows (the whole wall takes the planner half a
+    // minute, which every run pays once; this one a fraction of a second).
+    {
+        std::ifstream in(wall("grid_low"));
+        std::ofstream out(dir + "/low.yaml");
+        for (std::string line; std::getline(in, line);) {
+            if (line.find("{id: 25,") != std::string::npos) break;  // row y = 1.5 and above
+            if (line.rfind("goal_height:", 0) == 0) line = "goal_height: 1.0";
+            out << line << "\n";
+        }
+    }
+    const std::string args = " --wall " + quote(dir + "/low.yaml") + " --set dt_ctrl=0.05 --set time_limit=0.5 --out ";
     const Result r = run_climb_binary("run --set floor_weight=0" + args + quote(dir + "/off"), dir);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("floor violated at 0.00 s"), std::string::npos) << r.out;
