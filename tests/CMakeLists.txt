@@ -52,6 +52,7 @@ add_executable(climb_wall_tests test_wall_file.cpp test_wall_families.cpp test_m
 target_compile_definitions(climb_wall_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            CLIMB_MOONBOARD_DATA="${CLIMB_MOONBOARD_DATA}")
 target_link_libraries(climb_wall_tests PRIVATE climb_walls GTest::gtest GTest::gtest_main)
+target_include_directories(climb_wall_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(climb_wall_tests DISCOVERY_TIMEOUT 60)
 
 # The `climb` program end to end: the built binary run as a user runs it.

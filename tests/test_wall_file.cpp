@@ -21,6 +21,7 @@
 #include "cli/wall_families.h"
 #include "cli/wall_file.h"
 #include "cli/walls_command.h"
+#include "walls_command_run.h"
 
 using namespace climb::walls;
 namespace fs = std::filesystem;
@@ -385,27 +386,8 @@ TEST(ShippedWalls, NearWorstPairsPutThePoorHoldNearest) {
 
 namespace {
 
-struct CommandRun {
-    int code = -1;
-    std::string out, err;
-};
-
-CommandRun run_command(std::vector<std::string> args) {
-    CLI::App app("climb");
-    int code = -1;
-    add_walls_command(app, &code);
-    args.insert(args.begin(), "climb");
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    ::testing::internal::CaptureStdout();
-    ::testing::internal::CaptureStderr();
-    app.parse(static_cast<int>(argv.size()), argv.data());
-    CommandRun r;
-    r.out = ::testing::internal::GetCapturedStdout();
-    r.err = ::testing::internal::GetCapturedStderr();
-    r.code = code;
-    return r;
-}
+using climb::walls::test_support::CommandRun;
+using climb::walls::test_support::run_command;
 
 }  // namespace
 
