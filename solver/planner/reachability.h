@@ -1,7 +1,7 @@
 // The reachability planner: which walls the robot's geometry can climb under the
 // rules the release arbitration enforces (solver/release/arbitrated.*), as a
-// yardstick for the closed loop ("climbed / plannable"). A breadth-first search
-// over stances (one hold per limb) by move count: a move lets one limb go and
+// yardstick for the closed loop ("climbed / plannable"). An A* search over
+// stances (one hold per limb) by move count: a move lets one limb go and
 // take a free, strictly higher hold its mask allows (a foot only one below the
 // waist), within reach_fraction of the limb's length from its root, while the
 // other limbs keep holding. No dynamics, no cost, no Qh: the geometry only.
