@@ -36,13 +36,28 @@ inline std::string slurp(const std::string& path) {
 
 inline std::string quote(const std::string& s) { return "'" + s + "'"; }
 
+// This process's folder of scratch folders.
+inline fs::path scratch_root() {
+    return fs::temp_directory_path() / ("climb_reports_test_" + std::to_string(::getpid()));
+}
+
 // A fresh folder under the temp dir, per process.
 inline std::string scratch(const std::string& name) {
-    const fs::path p = fs::temp_directory_path() / ("climb_reports_test_" + std::to_string(::getpid())) / name;
+    const fs::path p = scratch_root() / name;
     fs::remove_all(p);
     fs::create_directories(p);
     return p.string();
 }
+
+// The scratch folders go when every test of the process passed (kept to look at otherwise).
+class RemoveScratchWhenPassed : public ::testing::Environment {
+public:
+    void TearDown() override {
+        std::error_code ec;
+        if (::testing::UnitTest::GetInstance()->Passed()) fs::remove_all(scratch_root(), ec);
+    }
+};
+inline const auto* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratchWhenPassed);
 
 inline int run_binary(const std::string& args, const std::string& log_dir) {
     const std::string cmd = quote(kClimb) + " " + args + " >" + quote(log_dir + "/.stdout") + " 2>" +

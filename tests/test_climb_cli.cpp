@@ -48,13 +48,26 @@ std::string slurp(const std::string& path) {
     return s.str();
 }
 
+// This process's folder of scratch folders.
+fs::path scratch_root() { return fs::temp_directory_path() / ("climb_cli_test_" + std::to_string(::getpid())); }
+
 // A fresh folder per test.
 std::string scratch(const std::string& name) {
-    const fs::path p = fs::temp_directory_path() / ("climb_cli_test_" + std::to_string(::getpid())) / name;
+    const fs::path p = scratch_root() / name;
     fs::remove_all(p);
     fs::create_directories(p);
     return p.string();
 }
+
+// The scratch folders go when every test of the process passed (kept to look at otherwise).
+class RemoveScratchWhenPassed : public ::testing::Environment {
+public:
+    void TearDown() override {
+        std::error_code ec;
+        if (::testing::UnitTest::GetInstance()->Passed()) fs::remove_all(scratch_root(), ec);
+    }
+};
+const auto* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratchWhenPassed);
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
