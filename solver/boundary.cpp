@@ -1,5 +1,7 @@
 #include "solver/boundary.h"
 
+#include "solver/joint_limits.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -63,15 +65,7 @@ void lift_into_bounds(const climb_model& m, const WallBounds& b, const double* t
                 H += lift * Jl.row(i).transpose() * Jl.row(i);
                 g += lift * o * Jl.row(i).transpose();
             }
-        // Joints at a limit that the gradient pushes further out stay there (projected
-        // Newton): their rows and columns leave the step.
-        for (int i = 0; i < nq; ++i)
-            if ((x[i] <= m.x_lower[i] && g[i] > 0) || (x[i] >= m.x_upper[i] && g[i] < 0)) {
-                H.row(i).setZero();
-                H.col(i).setZero();
-                H(i, i) = 1.0;
-                g[i] = 0.0;
-            }
+        freeze_joints_at_limits(m, x.data(), nq, H, g);
         bool accepted = false;
         double step_size = 0.0;
         for (; damping < 1e12 && !accepted; damping *= 4) {

@@ -1,5 +1,7 @@
 #include "solver/planner/stance_ik.h"
 
+#include "solver/joint_limits.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -122,15 +124,7 @@ bool StanceIk::solve(const double* targets, const double* weights, std::vector<d
         Vec& g = g_;
         H.noalias() = A.transpose().lazyProduct(A);
         g.noalias() = A.transpose().lazyProduct(rv);
-        // Joints at a limit that the gradient pushes further out stay there
-        // (projected Newton), as in lift_into_bounds.
-        for (int i = 0; i < nq_; ++i)
-            if ((x[i] <= m_.x_lower[i] && g[i] > 0) || (x[i] >= m_.x_upper[i] && g[i] < 0)) {
-                H.row(i).setZero();
-                H.col(i).setZero();
-                H(i, i) = 1.0;
-                g[i] = 0.0;
-            }
+        freeze_joints_at_limits(m_, x.data(), nq_, H, g);
         if (g.lpNorm<Eigen::Infinity>() < 1e-12) break;
         H.diagonal().array() += damping;
         ldlt_.compute(H);
