@@ -22,13 +22,7 @@ PlanOptions plan_options(const climb::walls::Wall& wall, const climb_model& m, c
     o.floor_tolerance = defaults.floor_tolerance;
     // The wall's own finish holds (a route's "done when a hand holds a finish hold")
     // unless the caller names others.
-    for (int id : finish.empty() ? wall.finish : finish) {
-        int index = -1;
-        for (std::size_t i = 0; i < wall.holds.size(); ++i)
-            if (wall.holds[i].id == id) index = static_cast<int>(i);
-        if (index < 0) throw std::invalid_argument("finish hold " + std::to_string(id) + " is not on wall '" + wall.name + "'");
-        o.finish.push_back(index);
-    }
+    o.finish = finish_hold_indices(wall, finish.empty() ? wall.finish : finish);
     return o;
 }
 

@@ -19,13 +19,17 @@ std::vector<WallHold> solver_wall(const climb::walls::Wall& wall) {
     return holds;
 }
 
-std::vector<int> wall_finish_holds(const climb::walls::Wall& wall) {
+std::vector<int> finish_hold_indices(const climb::walls::Wall& wall, const std::vector<int>& ids) {
     std::vector<int> finish;
-    for (int id : wall.finish)
-        for (std::size_t i = 0; i < wall.holds.size(); ++i)
-            if (wall.holds[i].id == id) finish.push_back(static_cast<int>(i));
+    for (int id : ids) {
+        const climb::walls::Hold* h = wall.find_hold(id);
+        if (!h) throw std::invalid_argument("finish hold " + std::to_string(id) + " is not on wall '" + wall.name + "'");
+        finish.push_back(static_cast<int>(h - wall.holds.data()));
+    }
     return finish;
 }
+
+std::vector<int> wall_finish_holds(const climb::walls::Wall& wall) { return finish_hold_indices(wall, wall.finish); }
 
 RunRecord run_climb(const RunSpec& spec, PlanCache* plans) {
     RunRecord rec;

@@ -35,7 +35,10 @@ RunRecord run_climb(const RunSpec& spec, PlanCache* plans = nullptr);
 
 // The solver core's walls (indices in the wall's hold order) and start holds.
 std::vector<climb::solver::WallHold> solver_wall(const climb::walls::Wall& wall);
-// The wall's finish holds as indices into solver_wall(wall) (ClimbOptions::finish_holds).
+// Finish hold ids as indices into solver_wall(wall); throws std::invalid_argument for
+// an id that is not on the wall.
+std::vector<int> finish_hold_indices(const climb::walls::Wall& wall, const std::vector<int>& ids);
+// The wall's own finish holds so (ClimbOptions::finish_holds).
 std::vector<int> wall_finish_holds(const climb::walls::Wall& wall);
 
 }  // namespace climb::cli

@@ -195,11 +195,11 @@ std::vector<RunSpec> expand_sweep(const Sweep& sweep) {
             auto& wall = loaded[file];
             if (!wall) wall = std::make_shared<const climb::walls::Wall>(climb::walls::load_wall(file));
             const std::string hash = climb::walls::wall_hash(*wall);
+            // A block's own robots were checked above; a wall's is checked here.
             const std::vector<std::string> robots =
                 b.robots.empty() ? std::vector<std::string>{climb::walls::robot_for(*wall, "")} : b.robots;
-            for (const std::string& r : robots)
-                if (!climb_model_find(r.c_str()))
-                    throw SweepError(shown[f] + ": robot: unknown robot '" + r + "' (climb robots lists them)");
+            if (b.robots.empty() && !climb_model_find(robots[0].c_str()))
+                throw SweepError(shown[f] + ": robot: unknown robot '" + robots[0] + "' (climb robots lists them)");
             for (const std::string& robot : robots)
                 for (const std::string& solver : b.solvers)
                     for (const std::string& integrator : b.integrators)

@@ -50,7 +50,7 @@ std::vector<std::string> configuration_labels(const Results& res) {
     // goal_height, the wall's, and its runs share the other walls' columns.
     std::map<std::string, std::set<std::string>> robots_of_wall;
     std::set<std::string> integrators;
-    for (const Run& r : res.runs) robots_of_wall[r.wall + "\x1f" + r.wall_hash].insert(r.robot), integrators.insert(r.integrator);
+    for (const Run& r : res.runs) robots_of_wall[r.wall_hash].insert(r.robot), integrators.insert(r.integrator);
     bool robot_varies = false;
     for (const auto& [wall, robots] : robots_of_wall) robot_varies |= robots.size() > 1;
     // The most common value of each parameter among each solver's runs.
