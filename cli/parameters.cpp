@@ -149,6 +149,14 @@ const std::vector<Parameter>& table() {
         real_param("qh_leak", "1/s", "arbitration: leak of Qh", F(o.climb.qh_leak), 0.0, false),
         real_param("regrasp_timeout", "s", "arbitration: time in flight before settling for a near hold", F(o.climb.regrasp_timeout), 0.0, true),
         real_param("reach_fraction", "", "arbitration: holds offered within this fraction of a limb's length", F(o.climb.reach_fraction), 0.0, true),
+        {{"match_hands", "", "arbitration: a hand may take the hold the other hand holds (matching), true or false"},
+         [](const RunOptions& o) { return std::string(o.climb.match_hands ? "true" : "false"); },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             if (v == "true") o.climb.match_hands = true;
+             else if (v == "false") o.climb.match_hands = false;
+             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not true or false");
+         }},
+        real_param("foot_above", "m", "arbitration: a foot may take a hold up to this far above the waist (0: only below it)", F(o.climb.foot_above), 0.0, false),
         real_param("guide_step", "m", "arbitration: a guide well this far from the moving tip towards its nearest offered hold, while that is farther (0: none)", F(o.climb.guide_step), 0.0, false),
         real_param("r_grasp", "m", "a tip this close to a hold starts holding it", F(o.climb.metrics.r_grasp), 0.0, true),
         real_param("r_release", "m", "a holding tip lets go beyond this distance (>= r_grasp)", F(o.climb.metrics.r_release), 0.0, true),

@@ -4,10 +4,13 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <map>
+#include <set>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "cli/parameters.h"
 #include "cli/plan_wall.h"
 #include "cli/run_climb.h"
 #include "cli/wall_file.h"
@@ -62,6 +65,7 @@ void add_plan_command(CLI::App& app, int* exit_code) {
         std::string robot;  // empty: each wall's own (climb::walls::robot_for)
         std::vector<int> finish;
         int max_expanded = PlanOptions{}.max_expanded;
+        std::vector<std::string> set;
     };
     auto args = std::make_shared<Args>();
     cmd->add_option("WALL", args->walls, "wall file(s)")->required();
@@ -70,9 +74,29 @@ void add_plan_command(CLI::App& app, int* exit_code) {
     cmd->add_option("--max-expanded", args->max_expanded, "stances expanded before the search gives up")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    cmd->add_option("--set", args->set,
+                    "a rule parameter, key=value (repeatable): r_grasp, reach_fraction, match_hands, foot_above "
+                    "(default: the runs' defaults, which the plannable column uses)")
+        ->allow_extra_args(false);  // one key=value per --set: the walls follow
     cmd->footer("exit codes: 0 every wall planned (whatever the verdict), 2 bad input");
     cmd->callback([args, exit_code] {
         *exit_code = kOk;
+        climb::solver::ClimbOptions rules;
+        try {
+            std::map<std::string, std::string> values;
+            for (const std::string& a : args->set) {
+                auto [key, value] = split_assignment(a);
+                static const std::set<std::string> allowed = {"r_grasp", "reach_fraction", "match_hands", "foot_above"};
+                if (!allowed.count(key))
+                    throw std::invalid_argument("--set " + key + ": the planner takes r_grasp, reach_fraction, match_hands, foot_above");
+                values[key] = value;
+            }
+            rules = make_run_options("rti", 3.0, nullptr, values).climb;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "climb plan: %s\n", e.what());
+            *exit_code = kBadInput;
+            return;
+        }
         for (std::size_t i = 0; i < args->walls.size(); ++i) {
             const std::string& file = args->walls[i];
             try {
@@ -80,7 +104,7 @@ void add_plan_command(CLI::App& app, int* exit_code) {
                 const std::string robot = climb::walls::robot_for(wall, args->robot);
                 const climb_model* m = climb_model_find(robot.c_str());
                 if (!m) throw std::invalid_argument("unknown robot '" + robot + "' (climb robots)");
-                PlanOptions o = plan_options(wall, *m, args->finish);
+                PlanOptions o = plan_options(wall, *m, args->finish, rules);
                 o.max_expanded = args->max_expanded;
                 const auto begin = std::chrono::steady_clock::now();
                 const PlanResult r = plan(*m, solver_wall(wall), o);

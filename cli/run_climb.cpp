@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "climbmpc/model.h"
+#include "cli/plan_wall.h"
 #include "cli/start_check.h"
 
 namespace climb::cli {
@@ -57,6 +58,14 @@ RunRecord run_climb(const RunSpec& spec, PlanCache* plans) {
         // x in [-width/2, width/2]).
         const double edge = o.wall_edges ? wall.width / 2 : HUGE_VAL;
         o.climb.bounds = {0.0, -edge, edge};
+        if (o.climb.release == "planned") {
+            // The planner's fewest-move sequence under this run's rules (a yardstick:
+            // how far the motion alone gets when the holds are chosen for it).
+            const climb::solver::planner::PlanResult plan =
+                climb::solver::planner::plan(*m, solver_wall(wall), plan_options(wall, *m, {}, o.climb));
+            for (const auto& mv : plan.sequence)
+                o.climb.planned_moves.push_back({mv.limb, static_cast<int>(wall.find_hold(mv.to) - wall.holds.data())});
+        }
         rec.result = climb::solver::climb(*m, solver_wall(wall), o.climb);
         rec.solver_version = rec.result.solver_version;
         const std::string& s = rec.result.status;

@@ -59,6 +59,17 @@ struct ClimbOptions {
     double qh_leak = 0.0;         // 1/s: Qh' = v_ref - v_y - qh_leak Qh (docs/method.md §8 measured it to stall); 0: none
     double regrasp_timeout = 2.0; // s in flight before the limb settles for a near hold
     double reach_fraction = 0.9;  // a moving limb is offered only holds this close to its root (x its length)
+    // The rules people climb by on boards set for them (README "Release rules"):
+    // match_hands lets a hand take the hold the other hand holds (matching);
+    // foot_above lets a foot take a hold up to this far above the waist (0: only
+    // below it, a high step). The planner follows the same rules.
+    bool match_hands = false;
+    double foot_above = 0.0;      // m
+    // release = "planned" (a yardstick of the motion, not the product's controller):
+    // the arbitration's machinery, but the limb that lets go and the hold it goes
+    // to are the reachability planner's next move (limb, hold index), in order.
+    struct PlannedMove { int limb, hold; };
+    std::vector<PlannedMove> planned_moves;
     // The guide well: a hold of the field is a well about 1/sqrt(sigma) wide (0.1 m),
     // which pulls nothing from 0.3 m and more. While the moving limb's nearest offered
     // hold is farther than guide_step from its tip, the limb's field also has a guide

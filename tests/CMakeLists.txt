@@ -100,6 +100,7 @@ gtest_discover_tests(climb_reports_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 
 # The reachability planner: hand-made walls with known answers, and bundled walls.
 add_executable(climb_planner_tests test_planner.cpp)
-target_compile_definitions(climb_planner_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(climb_planner_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           CLIMB_MOONBOARD_DATA="${CLIMB_MOONBOARD_DATA}")
 target_link_libraries(climb_planner_tests PRIVATE climb_cli GTest::gtest GTest::gtest_main Threads::Threads)
 gtest_discover_tests(climb_planner_tests DISCOVERY_TIMEOUT 60)

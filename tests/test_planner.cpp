@@ -6,9 +6,11 @@
 #include <thread>
 #include <vector>
 
+#include "cli/moonboard_import.h"
 #include "cli/plan_cache.h"
 #include "cli/plan_wall.h"
 #include "cli/run_climb.h"
+#include "cli/start_check.h"
 #include "cli/wall_file.h"
 #include "climbmpc/model.h"
 #include "solver/planner/reachability.h"
@@ -46,6 +48,24 @@ PlanOptions from_start(double goal) {
     o.goal_height = goal;
     o.start = {0, 1, 2, 3};  // indices: the hands, then both feet on the floor rung
     return o;
+}
+
+// One problem of the MoonBoard 2016 benchmark, imported from the dataset.
+climb::walls::Wall moonboard(const std::string& id) {
+    static const climb::walls::MoonboardImport imp =
+        climb::walls::import_moonboard(std::string(CLIMB_MOONBOARD_DATA) + "/holds_moonboard2016.csv",
+                                       std::string(CLIMB_MOONBOARD_DATA) + "/problems_moonboard2016.csv");
+    for (const climb::walls::Wall& w : imp.walls)
+        if (w.name == "moonboard_" + id) return w;
+    throw std::runtime_error("no MoonBoard problem " + id);
+}
+
+PlanResult plan_with(const climb::walls::Wall& wall, bool match_hands, double foot_above) {
+    const climb_model& m = *climb_model_find("patent10_board");
+    climb::solver::ClimbOptions rules;
+    rules.match_hands = match_hands;
+    rules.foot_above = foot_above;
+    return plan(m, climb::cli::solver_wall(wall), climb::cli::plan_options(wall, m, {}, rules));
 }
 
 }  // namespace
@@ -190,4 +210,71 @@ TEST(Planner, CacheGivesEveryThreadTheSamePlan) {
     }
     spec.robot = "no_such_robot";
     EXPECT_EQ(climb::cli::plan_cell(spec).verdict, "") << "not computed";
+}
+
+// The rules people climb by (ClimbOptions::match_hands, foot_above), in the planner as
+// in the arbitration, on real problems whose answer changes with one of them:
+// MoonBoard 127086 needs both hands on one hold at some point, 102018 a foot on a hold
+// above the waist. Each rule opens its problem and nothing else changes the verdict.
+TEST(Planner, MatchingHandsOpensAProblemThatNeedsIt) {
+    const climb::walls::Wall wall = moonboard("127086");
+    EXPECT_NE(plan_with(wall, false, 0.0).verdict, Verdict::Climbable);
+    const PlanResult r = plan_with(wall, true, 0.0);
+    ASSERT_EQ(r.verdict, Verdict::Climbable);
+    // Some hand moves onto the hold the other hand holds at that moment.
+    std::vector<int> stance = r.start_stance;
+    bool matched = false;
+    for (const PlanMove& mv : r.sequence) {
+        const int other = mv.limb == 0 ? 1 : 0;
+        if (mv.limb < 2 && stance[other] == mv.to) matched = true;
+        stance[mv.limb] = mv.to;
+    }
+    EXPECT_TRUE(matched);
+}
+
+TEST(Planner, AFootAboveTheWaistOpensAProblemThatNeedsIt) {
+    const climb::walls::Wall wall = moonboard("102018");
+    EXPECT_NE(plan_with(wall, false, 0.0).verdict, Verdict::Climbable);
+    EXPECT_NE(plan_with(wall, true, 0.0).verdict, Verdict::Climbable) << "matching alone does not";
+    const PlanResult r = plan_with(wall, false, 0.3);
+    ASSERT_EQ(r.verdict, Verdict::Climbable);
+    EXPECT_GT(r.moves, 0);
+}
+
+// release = planned (a yardstick of the motion): the closed loop takes the planner's
+// holds in the planner's order. On MoonBoard 185773 (6C+, 9 moves under matching and
+// a foot up to 0.3 m above the waist) the NMPC carries the plan out to the finish,
+// hold by hold, with the guide well drawing each limb across the 0.4-0.8 m gaps.
+TEST(Planner, PlannedReleaseClimbsTheRouteItsPlanGives) {
+    const climb::walls::Wall wall = moonboard("185773");
+    const climb_model& m = *climb_model_find("patent10_board");
+    climb::solver::ClimbOptions o;
+    o.match_hands = true;
+    o.foot_above = 0.3;
+    o.guide_step = 0.15;
+    o.regrasp_timeout = 4.0;
+    o.release = "planned";
+    o.time_limit = 30.0;
+    const std::vector<WallHold> holds = climb::cli::solver_wall(wall);
+    const PlanResult plan = climb::solver::planner::plan(m, holds, climb::cli::plan_options(wall, m, {}, o));
+    ASSERT_EQ(plan.verdict, Verdict::Climbable);
+    for (const PlanMove& mv : plan.sequence)
+        o.planned_moves.push_back({mv.limb, static_cast<int>(wall.find_hold(mv.to) - wall.holds.data())});
+    o.start_holds = climb::cli::wall_start_holds(wall, m);
+    o.finish_holds = climb::cli::wall_finish_holds(wall);
+    const climb::solver::ClimbResult r = climb::solver::climb(m, holds, o);
+    EXPECT_TRUE(r.metrics.climbed) << r.status << ", best height " << r.metrics.best_height;
+    EXPECT_GE(r.metrics.support_min, 2);
+    EXPECT_EQ(r.metrics.downward_regrasps, 0);
+    // Every grasp after the start holds is the planner's: its holds, limb by limb.
+    for (int k = 0; k < m.ntips; ++k) {
+        std::vector<int> planned = {plan.start_stance[k]};
+        for (const PlanMove& mv : plan.sequence)
+            if (mv.limb == k) planned.push_back(mv.to);
+        std::vector<int> got;
+        for (int id : r.metrics.hold_sequence[k])
+            if (got.empty() || got.back() != id) got.push_back(id);
+        EXPECT_EQ(got, std::vector<int>(planned.begin(), planned.begin() + std::min(planned.size(), got.size())))
+            << m.tip_names[k];
+    }
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "reference_scenario.h"
@@ -71,6 +72,67 @@ TEST(ArbitratedRelease, GuideWellLiesGuideStepTowardsTheNearestOfferedHold) {
     const auto plain = make_release_rule("arbitrated", *off.m, off.wall, off.o);
     plain->start({0.0, off.x.data(), off.tips.data(), off.qh.data()}, off.ocp);
     EXPECT_EQ(off.ocp.n_holds(), static_cast<int>(off.wall.size()));
+}
+
+// A small wall of one stance for patent10 (0 right hand, 1 left hand, 2 right foot,
+// 3 left foot) plus `extra`, the rule started on it with limb `k`'s Qh the largest:
+// which limb it lets go, and whether hold `j` is in that limb's field.
+struct OneStance {
+    const climb_model* m = climb_model_find("patent10");
+    std::vector<WallHold> wall;
+    ClimbOptions o;
+    Ocp ocp;
+    std::vector<double> x, tips, qh;
+    std::unique_ptr<ReleaseRule> rule;
+
+    OneStance(std::vector<WallHold> holds, const ClimbOptions& opts, int k) : wall(std::move(holds)), o(opts) {
+        ocp = reference_ocp(*m);
+        for (const WallHold& h : wall) ocp.holds.insert(ocp.holds.end(), {h.x, h.y, h.s, static_cast<double>(h.mask)});
+        x = fit_start_pose(*m, wall, {0, 1, 2, 3}, true).x;
+        tips.resize(2 * m->ntips);
+        m->tips(x.data(), tips.data());
+        qh.assign(m->ntips + 1, 0.0);
+        qh[k] = 1.0;
+        rule = make_release_rule("arbitrated", *m, wall, o);
+        rule->start({0.0, x.data(), tips.data(), qh.data()}, ocp);
+    }
+    bool offered(int k, int j) const { return (static_cast<unsigned>(ocp.holds[j * CLIMB_HOLD_STRIDE + 3]) >> k) & 1u; }
+};
+
+constexpr unsigned kRH = 1, kLH = 2, kFeet = 12;
+
+// match_hands: the right hand, lower than the left, may take the left hand's hold
+// (people match); without it that hold is the left hand's alone and the right hand,
+// with nowhere else to go, is not let go. A foot never takes a hand's hold this way.
+TEST(ArbitratedRelease, MatchingOffersAHandTheOtherHandsHold) {
+    const std::vector<WallHold> wall = {{0, 0.15, 1.25, 0.8, kRH | kLH}, {1, -0.1, 1.45, 0.8, kRH | kLH},
+                                        {2, 0.15, 0.0, 0.8, kFeet}, {3, -0.15, 0.0, 0.8, kFeet}};
+    ClimbOptions o;
+    OneStance plain(wall, o, 0);
+    EXPECT_EQ(plain.rule->flying(), -1);
+    EXPECT_FALSE(plain.offered(0, 1));
+    o.match_hands = true;
+    OneStance match(wall, o, 0);
+    EXPECT_EQ(match.rule->flying(), 0);
+    EXPECT_TRUE(match.offered(0, 1));
+    EXPECT_TRUE(match.offered(1, 1)) << "the left hand keeps its hold";
+}
+
+// foot_above: a foot may take a hold up to that far above the waist (a high step);
+// by default only holds below the waist.
+TEST(ArbitratedRelease, FootAboveOffersAFootAHoldAboveTheWaist) {
+    std::vector<WallHold> wall = {{0, 0.2, 1.7, 0.8, kRH}, {1, -0.2, 1.7, 0.8, kLH},
+                                  {2, 0.15, 0.0, 0.8, kFeet}, {3, -0.15, 0.0, 0.8, kFeet}};
+    ClimbOptions o;
+    const double waist = OneStance(wall, o, 2).x[climb_model_find("patent10")->nlinks + 1];
+    wall.push_back({4, 0.15, waist + 0.1, 0.8, kFeet});
+    OneStance plain(wall, o, 2);
+    EXPECT_EQ(plain.rule->flying(), -1);
+    EXPECT_FALSE(plain.offered(2, 4));
+    o.foot_above = 0.2;
+    OneStance high(wall, o, 2);
+    EXPECT_EQ(high.rule->flying(), 2);
+    EXPECT_TRUE(high.offered(2, 4));
 }
 
 }  // namespace

@@ -161,7 +161,7 @@ private:
 //    this sense), and a hand's new hold is at most its root's path above the
 //    waist plus reach_fraction x reach, a foot's below the waist.
 double Search::rise(int k) const {
-    const double above = body_.foot[k] ? 0.0 : body_.root_up[k] + o_.reach_fraction * body_.reach[k];
+    const double above = body_.foot[k] ? o_.foot_above : body_.root_up[k] + o_.reach_fraction * body_.reach[k];
     return std::min(body_.to_waist[k] + o_.r_grasp + above, (1 + o_.reach_fraction) * body_.reach[k] + o_.r_grasp);
 }
 
@@ -314,10 +314,11 @@ void Search::expand(int i) {
         for (int j = 0; j < static_cast<int>(wall_.size()); ++j) {
             const WallHold& h = wall_[j];
             if (j == left || !((h.mask >> k) & 1u) || !(h.y > wall_[left].y + 1e-9)) continue;
-            if (body_.foot[k] && !(h.y < waist_y)) continue;
+            if (body_.foot[k] && !(h.y < waist_y + o_.foot_above)) continue;
             if (std::hypot(h.x - points_[2 * r], h.y - points_[2 * r + 1]) > o_.reach_fraction * body_.reach[k]) continue;
             bool taken = false;
-            for (int l = 0; l < nt_; ++l) taken |= l != k && holds[l] == j;
+            for (int l = 0; l < nt_; ++l)
+                taken |= l != k && holds[l] == j && !(o_.match_hands && !body_.foot[k] && !body_.foot[l]);
             if (taken) continue;
             std::vector<int> stance = holds;
             stance[k] = j;

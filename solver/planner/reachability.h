@@ -21,6 +21,8 @@ struct PlanOptions {
     std::vector<int> finish;       // hold indices; non-empty: the goal is a hand on one of them instead
     double r_grasp = 0.05;         // m (MetricsOptions::r_grasp)
     double reach_fraction = 0.9;   // ClimbOptions::reach_fraction
+    bool match_hands = false;      // ClimbOptions::match_hands: a hand may take the other hand's hold
+    double foot_above = 0.0;       // ClimbOptions::foot_above: m a foot's new hold may be above the waist
     double floor_y = 0.0;          // m
     double floor_tolerance = 0.005;  // m (ClimbOptions::floor_tolerance)
     int max_expanded = 20000;      // stances expanded before the search gives up ("search_limit")

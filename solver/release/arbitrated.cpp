@@ -12,7 +12,8 @@ namespace climb::solver {
 //  * one limb at a time may let go: the holding limb with the largest Qh (ties
 //    to the lowest tip); it stays designated until it grasps a new hold;
 //  * its field sums only the free holds above the one it left (a foot's only
-//    those below the waist); every other limb's field holds only its own hold,
+//    those below the waist + foot_above; a hand's may include the other hand's
+//    with match_hands); every other limb's field holds only its own hold,
 //    with Sm and Smf multiplied by holding_weight;
 //  * after regrasp_timeout without a new grasp (and again after every further
 //    timeout) its field is the one free hold, no lower than the one it left and
@@ -20,8 +21,9 @@ namespace climb::solver {
 //  * its grasp is any free hold, no lower than the one it left, held for
 //    t_grasp_min; holding limbs have no speed reward (Sh = 0), the waist keeps its;
 //  * every Qh is clamped to [0, qh_max] (and optionally leaks).
-ArbitratedRelease::ArbitratedRelease(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o)
-    : m_(m), wall_(wall), o_(o), own_(m.ntips, -1), near_count_(m.ntips, 0), near_hold_(m.ntips, -1),
+ArbitratedRelease::ArbitratedRelease(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o,
+                                     bool follow_plan)
+    : m_(m), wall_(wall), o_(o), follow_plan_(follow_plan), own_(m.ntips, -1), near_count_(m.ntips, 0), near_hold_(m.ntips, -1),
       root_link_(m.ntips, -1), reach_(m.ntips, 0.0), points_(2 * (m.nlinks + 1)) {
     // A limb is the chain of links from its tip up to the first link shared with
     // another limb (the torso for an arm, the pelvis for a leg); its root is
@@ -92,10 +94,16 @@ void ArbitratedRelease::place_guide(double t, const double* tips, double waist_y
     double* g = &ocp.holds[static_cast<std::size_t>(guide_) * CLIMB_HOLD_STRIDE];
     g[3] = 0.0;  // no limb's
     const int k = flying_;
-    if (k < 0 || t - since_ >= o_.regrasp_timeout) return;
+    if (k < 0) return;
     int target = -1;
     double best = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < wall_.size(); ++j) {
+    // Settling after its timeout: towards the one hold it may take (a limb stuck
+    // between holds, 0.3 m from the nearest, is pulled by no well at all).
+    if (t - since_ >= o_.regrasp_timeout) {
+        target = fallback_ >= 0 ? fallback_ : left_;
+        best = distance(k, tips, target);
+    }
+    for (std::size_t j = 0; target < 0 && j < wall_.size(); ++j) {
         if (!((wall_[j].mask >> k) & 1u) || !visible(k, static_cast<int>(j), t, waist_y)) continue;
         const double d = distance(k, tips, static_cast<int>(j));
         if (d < best) {
@@ -130,16 +138,23 @@ double ArbitratedRelease::distance(int k, const double* tips, int j) const {
     return std::hypot(tips[2 * k] - wall_[j].x, tips[2 * k + 1] - wall_[j].y);
 }
 
+// Free for limb `self`: no other limb holds it, or (match_hands) only the other hand.
 bool ArbitratedRelease::free_hold(int j, int self) const {
+    const bool matching = o_.match_hands && !is_foot(m_, self);
     for (int k = 0; k < m_.ntips; ++k)
-        if (k != self && own_[k] == j) return false;
+        if (k != self && own_[k] == j && !(matching && !is_foot(m_, k))) return false;
     return true;
 }
 
 // A hold limb k may reach for when it lets go of hold `left`.
 bool ArbitratedRelease::candidate(int k, int j, int left, double waist_y) const {
+    if (follow_plan_) {
+        if (next_move_ >= o_.planned_moves.size()) return false;
+        const auto& mv = o_.planned_moves[next_move_];
+        return mv.limb == k && mv.hold == j;
+    }
     const bool above = wall_[j].y > wall_[left].y + 1e-9;
-    const bool foot_ok = !is_foot(m_, k) || wall_[j].y < waist_y;
+    const bool foot_ok = !is_foot(m_, k) || wall_[j].y < waist_y + o_.foot_above;
     return j != left && above && foot_ok && free_hold(j, k) && reachable(k, j);
 }
 
@@ -162,7 +177,8 @@ void ArbitratedRelease::detect_grasp(double t, const double* tips, double waist_
     double grasp_d = o_.metrics.r_grasp;
     for (std::size_t i = 0; i < wall_.size(); ++i) {
         const double d = distance(k, tips, static_cast<int>(i));
-        const bool ok = wall_[i].y >= wall_[left_].y - 1e-9 && free_hold(static_cast<int>(i), k);
+        bool ok = wall_[i].y >= wall_[left_].y - 1e-9 && free_hold(static_cast<int>(i), k);
+        if (follow_plan_) ok = static_cast<int>(i) == left_ || candidate(k, static_cast<int>(i), left_, waist_y);
         if (d <= grasp_d && ok && ((wall_[i].mask >> k) & 1u)) {
             grasp_d = d;
             j = static_cast<int>(i);
@@ -176,6 +192,7 @@ void ArbitratedRelease::detect_grasp(double t, const double* tips, double waist_
     if (allowed && near_count_[k] * o_.dt_ctrl >= o_.metrics.t_grasp_min - 1e-9) {
         own_[k] = j;
         flying_ = -1;
+        if (follow_plan_ && j != left_) ++next_move_;
     }
     // Every regrasp_timeout in flight: the nearest free hold no lower than the
     // one it left (that hold included) within reach; the old hold when none is.
@@ -189,14 +206,14 @@ void ArbitratedRelease::detect_grasp(double t, const double* tips, double waist_
         for (std::size_t i = 0; i < wall_.size(); ++i) {
             const int h = static_cast<int>(i);
             if (wall_[i].y < wall_[left_].y - 1e-9 || !free_hold(h, k) || !((wall_[i].mask >> k) & 1u)) continue;
-            if (h != left_ && ((is_foot(m_, k) && wall_[i].y >= waist_y) || !reachable(k, h))) continue;
+            if (h != left_ && ((is_foot(m_, k) && wall_[i].y >= waist_y + o_.foot_above) || !reachable(k, h))) continue;
             const double d = distance(k, tips, h);
             if (d < best_d) {
                 best_d = d;
                 best = h;
             }
         }
-        fallback_ = best >= 0 ? best : left_;
+        fallback_ = best >= 0 && !follow_plan_ ? best : left_;
     }
 }
 

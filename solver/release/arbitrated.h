@@ -9,9 +9,11 @@ namespace climb::solver {
 
 class ArbitratedRelease final : public ReleaseRule {
 public:
-    ArbitratedRelease(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o);
+    // follow_plan: the "planned" rule (ClimbOptions::planned_moves chooses limb and hold).
+    ArbitratedRelease(const climb_model& m, const std::vector<WallHold>& wall, const ClimbOptions& o,
+                      bool follow_plan = false);
 
-    const char* name() const override { return "arbitrated"; }
+    const char* name() const override { return follow_plan_ ? "planned" : "arbitrated"; }
     void start(const LoopState& s, Ocp& ocp) override;
     void update(const LoopState& s, Ocp& ocp) override;
     void adjust_qh(double dt, std::vector<double>& qh) const override;
@@ -21,6 +23,8 @@ private:
     const climb_model& m_;
     const std::vector<WallHold>& wall_;
     const ClimbOptions& o_;
+    bool follow_plan_ = false;
+    std::size_t next_move_ = 0;    // follow_plan_: the planned move to make next
     std::vector<int> own_;         // the hold each limb is attached to
     std::vector<int> near_count_;  // consecutive updates near near_hold_
     std::vector<int> near_hold_;

@@ -7,11 +7,12 @@
 
 namespace climb::solver {
 
-std::vector<std::string> release_rule_names() { return {"arbitrated", "patent"}; }
+std::vector<std::string> release_rule_names() { return {"arbitrated", "patent", "planned"}; }
 
 std::unique_ptr<ReleaseRule> make_release_rule(const std::string& name, const climb_model& model,
                                                const std::vector<WallHold>& wall, const ClimbOptions& options) {
     if (name == "arbitrated") return std::make_unique<ArbitratedRelease>(model, wall, options);
+    if (name == "planned") return std::make_unique<ArbitratedRelease>(model, wall, options, true);
     if (name == "patent") return std::make_unique<PatentRelease>();
     throw std::invalid_argument("unknown release rule '" + name + "'");
 }
