@@ -156,6 +156,13 @@ const std::vector<Parameter>& table() {
              else if (v == "false") o.climb.match_hands = false;
              else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not true or false");
          }},
+        {{"lookahead", "", "arbitration: the moving limb's field offers only the holds fewest moves from the goal, and a limb whose move gains goes first, true or false"},
+         [](const RunOptions& o) { return std::string(o.climb.lookahead ? "true" : "false"); },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             if (v == "true") o.climb.lookahead = true;
+             else if (v == "false") o.climb.lookahead = false;
+             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not true or false");
+         }},
         real_param("foot_above", "m", "arbitration: a foot may take a hold up to this far above the waist (0: only below it)", F(o.climb.foot_above), 0.0, false),
         real_param("guide_step", "m", "arbitration: a guide well this far from the moving tip towards its nearest offered hold, while that is farther (0: none)", F(o.climb.guide_step), 0.0, false),
         real_param("r_grasp", "m", "a tip this close to a hold starts holding it", F(o.climb.metrics.r_grasp), 0.0, true),

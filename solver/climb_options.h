@@ -65,6 +65,12 @@ struct ClimbOptions {
     // below it, a high step). The planner follows the same rules.
     bool match_hands = false;
     double foot_above = 0.0;      // m
+    // Hold choice that looks along the route (lookahead): each hold scored, per limb,
+    // by the fewest moves that limb alone needs from it to the goal (the planner's
+    // lower bound, solver/planner/reachability.h moves_to_goal); the moving limb's field
+    // offers only its best-scored candidates, and a limb whose move gains (a lower
+    // score than its own hold's) is let go before one whose move does not.
+    bool lookahead = false;
     // release = "planned" (a yardstick of the motion, not the product's controller):
     // the arbitration's machinery, but the limb that lets go and the hold it goes
     // to are the reachability planner's next move (limb, hold index), in order.

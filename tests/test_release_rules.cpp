@@ -135,4 +135,24 @@ TEST(ArbitratedRelease, FootAboveOffersAFootAHoldAboveTheWaist) {
     EXPECT_TRUE(high.offered(2, 4));
 }
 
+// lookahead: of the holds a moving hand may take, its field offers only those the
+// fewest moves from the goal: here the finish hold itself (0 moves) and not the hold
+// beside it (one move more); without lookahead both.
+TEST(ArbitratedRelease, LookaheadOffersOnlyTheHoldsNearestTheGoal) {
+    const std::vector<WallHold> wall = {{0, 0.15, 1.25, 0.8, kRH}, {1, -0.15, 1.25, 0.8, kLH},
+                                        {2, 0.15, 0.0, 0.8, kFeet}, {3, -0.15, 0.0, 0.8, kFeet},
+                                        {4, 0.45, 1.35, 0.8, kRH}, {5, 0.2, 1.4, 0.8, kRH}};
+    ClimbOptions o;
+    o.finish_holds = {5};
+    OneStance plain(wall, o, 0);
+    ASSERT_EQ(plain.rule->flying(), 0);
+    EXPECT_TRUE(plain.offered(0, 4));
+    EXPECT_TRUE(plain.offered(0, 5));
+    o.lookahead = true;
+    OneStance ahead(wall, o, 0);
+    ASSERT_EQ(ahead.rule->flying(), 0);
+    EXPECT_FALSE(ahead.offered(0, 4));
+    EXPECT_TRUE(ahead.offered(0, 5));
+}
+
 }  // namespace

@@ -77,7 +77,7 @@ struct Anatomy {
 // A stance found: its holds, and once closed (its move checked, its pose known)
 // the move that reached it with the fewest moves.
 // An estimate for stances from which the goal is out of reach (searched last).
-constexpr int kNever = 1 << 20;
+constexpr int kNever = kUnreachable;
 
 struct Node {
     std::vector<int> holds;  // per tip: index into the wall
@@ -121,6 +121,7 @@ public:
     }
 
     PlanResult run();
+    const std::vector<std::vector<int>>& distances() const { return dist_; }
 
 private:
     const climb_model& m_;
@@ -419,6 +420,10 @@ PlanResult Search::run() {
 }
 
 }  // namespace
+
+std::vector<std::vector<int>> moves_to_goal(const climb_model& m, const std::vector<WallHold>& wall, const PlanOptions& o) {
+    return Search(m, wall, o).distances();
+}
 
 PlanResult plan(const climb_model& m, const std::vector<WallHold>& wall, const PlanOptions& o) {
     Search s(m, wall, o);

@@ -52,6 +52,13 @@ struct PlanResult {
     int stances = 0;                // distinct stances the rules allow that the search met
 };
 
+// Per limb (tip order), per hold: the fewest moves that limb alone needs from that
+// hold to a goal hold (a finish hold for a hand; for the waist goal one high enough),
+// each move within what one move can rise and span (the search's lower bound, A*'s
+// heuristic); kUnreachable where none leads there. Cheap (holds^2 per limb).
+constexpr int kUnreachable = 1 << 20;
+std::vector<std::vector<int>> moves_to_goal(const climb_model& m, const std::vector<WallHold>& wall, const PlanOptions& o);
+
 // Throws std::invalid_argument when a limb has no hold it may use, or `start`
 // has the wrong size or an index outside the wall.
 PlanResult plan(const climb_model& m, const std::vector<WallHold>& wall, const PlanOptions& o);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "solver/limbs.h"
+#include "solver/planner/reachability.h"
 
 namespace climb::solver {
 
@@ -40,6 +41,31 @@ ArbitratedRelease::ArbitratedRelease(const climb_model& m, const std::vector<Wal
         }
         root_link_[k] = m.link_parent[link];  // -1: the limb hangs off the waist
     }
+    if (o.lookahead) {
+        planner::PlanOptions po;
+        po.goal_height = o.goal_height;
+        po.finish = o.finish_holds;
+        po.r_grasp = o.metrics.r_grasp;
+        po.reach_fraction = o.reach_fraction;
+        po.match_hands = o.match_hands;
+        po.foot_above = o.foot_above;
+        score_ = planner::moves_to_goal(m, wall, po);
+    }
+}
+
+// lookahead: the lowest score among limb k's candidates on leaving `left`.
+int ArbitratedRelease::best_score(int k, int left, double waist_y) const {
+    int best = planner::kUnreachable;
+    for (std::size_t j = 0; j < wall_.size(); ++j)
+        if (((wall_[j].mask >> k) & 1u) && candidate(k, static_cast<int>(j), left, waist_y))
+            best = std::min(best, score_[k][j]);
+    return best;
+}
+
+// A candidate, and with lookahead one of the best-scored.
+bool ArbitratedRelease::best_candidate(int k, int j, int left, double waist_y) const {
+    if (!candidate(k, j, left, waist_y)) return false;
+    return score_.empty() || score_[k][j] <= best_score(k, left, waist_y);
 }
 
 // Each limb starts attached to the hold nearest its tip.
@@ -162,7 +188,7 @@ bool ArbitratedRelease::candidate(int k, int j, int left, double waist_y) const 
 bool ArbitratedRelease::visible(int k, int j, double t, double waist_y) const {
     if (k != flying_) return own_[k] == j;
     if (t - since_ >= o_.regrasp_timeout) return j == (fallback_ >= 0 ? fallback_ : left_);
-    return candidate(k, j, left_, waist_y);
+    return best_candidate(k, j, left_, waist_y);
 }
 
 // A grasp: the designated limb within r_grasp of a hold of its field other than
@@ -229,6 +255,15 @@ void ArbitratedRelease::choose_limb(double t, const double* tips, double waist_y
     for (int k = 0; k < m_.ntips; ++k) {
         if (own_[k] < 0 || distance(k, tips, own_[k]) > o_.metrics.r_grasp) continue;
         if (!has_candidate(k, waist_y)) continue;
+        if (!score_.empty()) {
+            // A limb whose move gains goes before one whose move does not.
+            const bool gains = best_score(k, own_[k], waist_y) < score_[k][own_[k]];
+            const bool best_gains = best >= 0 && best_score(best, own_[best], waist_y) < score_[best][own_[best]];
+            if (best >= 0 && gains != best_gains) {
+                if (gains) best = k;
+                continue;
+            }
+        }
         if (best < 0 || qh[k] > qh[best] || (qh[k] == qh[best] && tips[2 * k + 1] < tips[2 * best + 1])) best = k;
     }
     // Every limb must be holding before one may go (none is still returning).

@@ -37,6 +37,9 @@ private:
     std::vector<int> root_link_;   // per limb: the link its chain hangs off (-1 = waist)
     std::vector<double> reach_;    // per limb: length of its chain
     std::vector<double> points_;   // link_points of the current state
+    std::vector<std::vector<int>> score_;  // lookahead: per limb, per hold, moves to the goal
+    bool best_candidate(int k, int j, int left, double waist_y) const;
+    int best_score(int k, int left, double waist_y) const;
 
     bool reachable(int k, int j) const;
     double distance(int k, const double* tips, int j) const;
