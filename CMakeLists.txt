@@ -43,8 +43,13 @@ add_subdirectory(cli)
 add_subdirectory(reports)
 # The hand-written Eigen model: ground truth for the tests, the competitor in benchmarks.
 add_subdirectory(tests/reference)
-add_subdirectory(codegen/bench)
-add_subdirectory(solver/bench)
+# The benchmark programs (scripts/run.sh runs them; no test does): the sanitizer
+# build of the test command leaves them out (CI time).
+option(CLIMB_BENCHMARKS "Build the benchmark programs" ON)
+if(CLIMB_BENCHMARKS)
+  add_subdirectory(codegen/bench)
+  add_subdirectory(solver/bench)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -26,4 +26,4 @@ asan_skip='ClimbCli\.SameSweepGivesTheSameCsvWithOneOrTwoJobs|ClimbCli\.ResumeAf
 asan_skip+='|Report\.ReducedDefaultSweep|Compare\.(DegradedCopy|SolveTimeRegression|RunsOnOneSide|MatchesByColumns|CommandLine|WithoutSolveTimes|LostSupport|FloorViolated)'
 asan_skip+='|CgmresClimbing\.ClimbsTheGridWall|NloptClosedLoop|Planner\.GridWallIsClimbable'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  run_suite asan "$asan_skip" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLIMB_SANITIZE=ON
+  run_suite asan "$asan_skip" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLIMB_SANITIZE=ON -DCLIMB_BENCHMARKS=OFF
