@@ -25,9 +25,9 @@ run_suite release "" -DCMAKE_BUILD_TYPE=Release
 asan_skip='ClimbCli\.SameSweepGivesTheSameCsvWithOneOrTwoJobs|ClimbCli\.ResumeAfterAKilledSweep|IpoptClimbing\.ClosedLoop'
 asan_skip+='|Report\.ReducedDefaultSweep|Compare\.(DegradedCopy|SolveTimeRegression|RunsOnOneSide|MatchesByColumns|CommandLine|WithoutSolveTimes|LostSupport|FloorViolated)'
 asan_skip+='|CgmresClimbing\.ClimbsTheGridWall|NloptClosedLoop|Planner\.GridWallIsClimbable'
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  # -g1 (line tables: enough for the sanitizers' stack traces) instead of -g: full
+# -g1 (line tables: enough for the sanitizers' stack traces) instead of -g: full
 # debug info of the Eigen-heavy test files made one of them compile 2.7x slower and
 # use 1.5x the memory (test_sqp.cpp, 446 s against 167 s on this loaded machine).
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 run_suite asan "$asan_skip" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLIMB_SANITIZE=ON -DCLIMB_BENCHMARKS=OFF \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
