@@ -16,9 +16,10 @@ namespace {
 // which keeps the redundant joints put, then without it, so that holds within
 // reach are met exactly (the pull alone left every tip ~7 mm short of holds the
 // robot reaches) and holds out of reach are met as closely as the limbs allow.
-std::vector<double> fit_onto(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start) {
+std::vector<double> fit_onto(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start,
+                             std::vector<double> x) {
     const int nt = m.ntips, nq = m.nq;
-    std::vector<double> x(m.x_nominal, m.x_nominal + m.nx), trial(x), tips(2 * nt), J(2 * nt * m.nx);
+    std::vector<double> trial(x), tips(2 * nt), J(2 * nt * m.nx);
     const Eigen::Map<const Eigen::VectorXd> nominal(m.x_nominal, nq);
     auto residual = [&](const std::vector<double>& at, Eigen::VectorXd& r) {
         m.tips(at.data(), tips.data());
@@ -62,6 +63,53 @@ std::vector<double> fit_onto(const climb_model& m, const std::vector<WallHold>& 
     return x;
 }
 
+double worst_residual(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start,
+                      const std::vector<double>& x) {
+    std::vector<double> tips(2 * m.ntips);
+    m.tips(x.data(), tips.data());
+    double worst = 0.0;
+    for (int k = 0; k < m.ntips; ++k)
+        worst = std::max(worst, std::hypot(tips[2 * k] - wall[start[k]].x, tips[2 * k + 1] - wall[start[k]].y));
+    return worst;
+}
+
+// The fit from the nominal pose; when that leaves a tip more than kOnHold off while
+// another seed puts every tip within it, that one. The other seeds (the planner's,
+// solver/planner/reachability.cpp): the nominal pose moved so that its tips'
+// centroid is the holds', and that moved 0.2-0.8 m down or 0.2-0.4 m up. The fit is
+// local: a MoonBoard start at 0.57 m with the feet on the floor left the hands 16 cm
+// off holds a pose reaches. A start out of reach (the grid's) keeps the first fit.
+std::vector<double> fit_from_seeds(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start,
+                                   const WallBounds& bounds, double lift) {
+    constexpr double kOnHold = 0.01;  // m: ClimbOptions::start_tolerance's default
+    std::vector<double> targets;
+    for (int h : start) targets.insert(targets.end(), {wall[h].x, wall[h].y});
+    // Fitted onto holds low on a wall, the tips' least squares can put the knees in
+    // the floor: lifted out, the tips kept on their holds (a tiny pull only to keep
+    // the step well posed along the redundant joints).
+    auto fit = [&](std::vector<double> seed) {
+        std::vector<double> x = fit_onto(m, wall, start, std::move(seed));
+        if (lift > 0) lift_into_bounds(m, bounds, targets.data(), 1e-6, lift, x);
+        return x;
+    };
+    std::vector<double> x = fit(std::vector<double>(m.x_nominal, m.x_nominal + m.nx));
+    if (worst_residual(m, wall, start, x) <= kOnHold) return x;
+    const int nt = m.ntips, wy = m.nlinks + 1;
+    std::vector<double> seed(m.x_nominal, m.x_nominal + m.nx), tips(2 * nt);
+    m.tips(seed.data(), tips.data());
+    for (int k = 0; k < nt; ++k) {
+        seed[wy - 1] += (wall[start[k]].x - tips[2 * k]) / nt;
+        seed[wy] += (wall[start[k]].y - tips[2 * k + 1]) / nt;
+    }
+    for (const double dy : {0.0, -0.2, -0.4, -0.6, -0.8, 0.2, 0.4}) {
+        std::vector<double> moved = seed;
+        moved[wy] += dy;
+        std::vector<double> fitted = fit(moved);
+        if (worst_residual(m, wall, start, fitted) <= kOnHold) return fitted;
+    }
+    return x;
+}
+
 }  // namespace
 
 StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start_holds,
@@ -88,15 +136,7 @@ StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall
     if (static_cast<int>(s.holds.size()) != nt) throw std::invalid_argument("climb: start_holds needs one hold per limb");
     for (int h : s.holds)
         if (h < 0 || h >= static_cast<int>(wall.size())) throw std::invalid_argument("climb: a start hold is not on the wall");
-    s.x = fit_onto(m, wall, s.holds);
-    if (lift > 0) {
-        // Fitted onto holds low on a wall, the tips' least squares can put the knees in
-        // the floor: lifted out, the tips kept on their holds (a tiny pull only to keep
-        // the step well posed along the redundant joints).
-        std::vector<double> targets;
-        for (int k = 0; k < nt; ++k) targets.insert(targets.end(), {wall[s.holds[k]].x, wall[s.holds[k]].y});
-        lift_into_bounds(m, bounds, targets.data(), 1e-6, lift, s.x);
-    }
+    s.x = fit_from_seeds(m, wall, s.holds, bounds, lift);
     std::vector<double> tips(2 * nt);
     m.tips(s.x.data(), tips.data());
     for (int k = 0; k < nt; ++k) {

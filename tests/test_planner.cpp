@@ -15,6 +15,7 @@
 #include "climbmpc/model.h"
 #include "solver/planner/reachability.h"
 #include "solver/planner/stance_ik.h"
+#include "solver/start_pose.h"
 
 namespace {
 
@@ -277,4 +278,22 @@ TEST(Planner, PlannedReleaseClimbsTheRouteItsPlanGives) {
         EXPECT_EQ(got, std::vector<int>(planned.begin(), planned.begin() + std::min(planned.size(), got.size())))
             << m.tip_names[k];
     }
+}
+
+// The closed loop's start fit, local from the nominal pose, tries the planner's other
+// seeds when it leaves a tip off its hold: MoonBoard 260849 (start 0.57 m up, the feet
+// on the kickboard) left both feet about 0.2 m off their holds once lifted out of the
+// floor; from a seed moved under the holds every tip is on its hold and no joint is
+// in the floor.
+TEST(Planner, StartFitTriesThePlannersSeeds) {
+    const climb::walls::Wall wall = moonboard("260849");
+    const climb_model& m = *climb_model_find("patent10_board");
+    const climb::solver::StartPose s =
+        climb::solver::fit_start_pose(m, climb::cli::solver_wall(wall), climb::cli::wall_start_holds(wall, m), true,
+                                      climb::solver::WallBounds{0.0}, climb::solver::start_lift_weight);
+    ASSERT_EQ(s.residuals.size(), 4u);
+    for (double r : s.residuals) EXPECT_LE(r, 0.01);
+    std::vector<double> points(2 * (m.nlinks + 1));
+    m.link_points(s.x.data(), points.data());
+    for (int i = 0; i <= m.nlinks; ++i) EXPECT_GE(points[2 * i + 1], -0.005) << "joint " << i;
 }
