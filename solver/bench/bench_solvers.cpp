@@ -37,6 +37,8 @@ struct Row {
     double median_ms, p95_ms, max_ms, iterations;
     int updates, failures;
     bool climbed;
+    int over_dt, over_half_dt;  // updates slower than dt_ctrl, than dt_ctrl / 2 (missed deadlines)
+    std::string workload;       // "default" or "acados" (the acados anchor's: patent rule, Sm = Smf = 1, 20 s)
 };
 
 struct Setup {
@@ -47,6 +49,7 @@ struct Setup {
     double seconds;          // time limit of the climb
     std::string algorithm;   // nlopt: "slsqp" (its default), "lbfgs", "mma"; empty: the default
     int repetitions;         // 0: --repetitions
+    bool acados_workload = false;  // ../shared/anchors/acados: the patent's rule, Sm = Smf = 1
     Setup(std::string solver_, Integrator integrator_, WarmStart warm_start_, int stages_, int holds_,
           double seconds_, std::string algorithm_ = "", int repetitions_ = 0)
         : solver(std::move(solver_)), integrator(integrator_), warm_start(warm_start_), stages(stages_),
@@ -66,6 +69,12 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
     o.stages = s.stages;
     o.dt_ctrl = dt;
     o.time_limit = s.seconds;
+    if (s.acados_workload) {
+        // The anchor's closed loop (its README): the patent's release rule, no
+        // arbitration, Sm = Smf = 1 (every tip sums all the holds at every stage).
+        o.release = "patent";
+        o.Sm = o.Smf = 1.0;
+    }
     ClimbResult r = climb::solver::climb(m, grid_wall(s.holds), o);
     // The climb is deterministic, so repetitions make the same updates: each update's
     // time is its fastest repetition (what this shared machine's noise did not add).
@@ -79,22 +88,29 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
             r.solve_seconds[i] = std::min(r.solve_seconds[i], again.solve_seconds[i]);
     }
     r.solve_time = solve_time_stats(r.solve_seconds, dt);
+    int over_dt = 0, over_half = 0;
+    for (double t : r.solve_seconds) {
+        over_dt += t > dt;
+        over_half += t > dt / 2;
+    }
     const std::string label = s.solver == "nlopt" ? "nlopt/" + (s.algorithm.empty() ? oo.nlopt.algorithm : s.algorithm)
                                                   : s.solver;
     return {label, s.integrator == Integrator::Discrete ? "discrete" : "cvodes", to_string(s.warm_start), m.name,
             s.stages, s.holds, r.solve_time.median, r.solve_time.p95, r.solve_time.max, r.mean_iterations, r.updates,
-            r.solver_failures, r.metrics.climbed};
+            r.solver_failures, r.metrics.climbed, over_dt, over_half, s.acados_workload ? "acados" : "default"};
 }
 
 void header() {
-    std::printf("%-12s %-9s %-10s %-13s %6s %6s %10s %10s %10s %7s %8s %8s %s\n", "solver", "integr.", "warm", "robot",
-                "stages", "holds", "median_ms", "p95_ms", "max_ms", "iters", "updates", "failures", "climbed");
+    std::printf("%-12s %-9s %-10s %-13s %6s %6s %10s %10s %10s %7s %8s %8s %7s %6s %6s %s\n", "solver", "integr.", "warm",
+                "robot", "stages", "holds", "median_ms", "p95_ms", "max_ms", "iters", "updates", "failures", "climbed",
+                ">dt", ">dt/2", "workload");
 }
 
 void print(const Row& r) {
-    std::printf("%-12s %-9s %-10s %-13s %6d %6d %10.3f %10.3f %10.3f %7.2f %8d %8d %s\n", r.solver.c_str(),
+    std::printf("%-12s %-9s %-10s %-13s %6d %6d %10.3f %10.3f %10.3f %7.2f %8d %8d %7s %6d %6d %s\n", r.solver.c_str(),
                 r.integrator.c_str(), r.warm_start.c_str(), r.robot.c_str(), r.stages, r.holds, r.median_ms, r.p95_ms,
-                r.max_ms, r.iterations, r.updates, r.failures, r.climbed ? "yes" : "no");
+                r.max_ms, r.iterations, r.updates, r.failures, r.climbed ? "yes" : "no", r.over_dt, r.over_half_dt,
+                r.workload.c_str());
     std::fflush(stdout);
 }
 
@@ -161,6 +177,14 @@ int main(int argc, char** argv) {
         run(*m, {name, Integrator::Cvodes, default_options(name).warm_start, 20, 70,
                  quick ? 0.02 : (name == "rti" ? 0.3 : 0.1)});
 
+    std::printf("\nthe acados anchor's workload (../shared/anchors/acados: patent rule, Sm = Smf = 1, 20 s, warm start keep)\n");
+    header();
+    for (const std::string& name : {std::string("rti"), std::string("sqp")}) {
+        Setup s{name, Integrator::Discrete, WarmStart::Keep, 20, 70, quick ? 0.5 : std::min(seconds, 20.0)};
+        s.acados_workload = true;
+        run(*m, s);
+    }
+
     std::printf("\nrti: warm starts (docs/method.md section 7), and Qh predicted as states (%s)\n",
                 predicted ? predicted->name : "no such robot");
     header();
@@ -195,11 +219,13 @@ int main(int argc, char** argv) {
 
     if (!csv.empty()) {
         std::ofstream out(csv);
-        out << "solver,integrator,stages,holds,median_ms,p95_ms,max_ms,iterations,warm_start,robot,updates,failures,climbed\n";
+        out << "solver,integrator,stages,holds,median_ms,p95_ms,max_ms,iterations,warm_start,robot,updates,failures,climbed,"
+               "over_dt,over_half_dt,workload\n";
         for (const Row& r : rows)
             out << r.solver << ',' << r.integrator << ',' << r.stages << ',' << r.holds << ',' << r.median_ms << ','
                 << r.p95_ms << ',' << r.max_ms << ',' << r.iterations << ',' << r.warm_start << ',' << r.robot << ','
-                << r.updates << ',' << r.failures << ',' << (r.climbed ? "true" : "false") << '\n';
+                << r.updates << ',' << r.failures << ',' << (r.climbed ? "true" : "false") << ',' << r.over_dt << ','
+                << r.over_half_dt << ',' << r.workload << '\n';
         if (!out) {
             std::fprintf(stderr, "climb-bench-solvers: cannot write %s\n", csv.c_str());
             return 2;
