@@ -47,6 +47,7 @@ add_library(climb_cli STATIC
   plan_cache.cpp
   start_check.cpp
   sweep_file.cpp
+  sweep_expand.cpp
   results.cpp
   progress.cpp
   sweep_runner.cpp

@@ -63,7 +63,9 @@ std::string meta_json(const MetaInfo& m) {
             j["earlier_sessions"] = earlier;
         }
     }
-    return j.dump(2) + "\n";
+    // The command line and paths are bytes from outside: a byte that is not UTF-8 becomes
+    // U+FFFD here rather than an exception (JSON is UTF-8; sweep files are checked when read).
+    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace climb::cli

@@ -62,12 +62,15 @@ Parameter real_param(const char* name, const char* unit, const char* help, Get f
             }};
 }
 
+// An integer field with bounds: the upper one keeps a run's memory and time per update
+// within reach (README "Limits").
 template <class Get>
-Parameter int_param(const char* name, const char* unit, const char* help, Get field, int lower) {
+Parameter int_param(const char* name, const char* unit, const char* help, Get field, int lower, int upper) {
     return {{name, unit, help}, [field](const RunOptions& o) { return std::to_string(field(o)); },
-            [field, lower](RunOptions& o, const std::string& n, const std::string& v) {
+            [field, lower, upper](RunOptions& o, const std::string& n, const std::string& v) {
                 const int i = parse_int(n, v);
                 require(i >= lower, n, v, fmt::format("must be >= {}", lower).c_str());
+                require(i <= upper, n, v, fmt::format("must be <= {}", upper).c_str());
                 field(o) = i;
             }};
 }
@@ -119,7 +122,7 @@ const std::vector<Parameter>& table() {
         real_param("time_limit", "s", "a run that has not reached the goal by then fails", F(o.climb.time_limit), 0.0, true),
         real_param("goal_height", "m", "waist height that completes the climb", F(o.climb.goal_height), 0.0, true),
         real_param("v_ref", "m/s", "reference climbing speed of the speed-lag weights", F(o.climb.v_ref), 0.0, false),
-        int_param("stages", "", "shooting stages over the horizon", F(o.climb.stages), 1),
+        int_param("stages", "", "shooting stages over the horizon", F(o.climb.stages), 1, kMaxStages),
         real_param("horizon", "s", "prediction horizon T", F(o.climb.horizon), 0.0, true),
         real_param("sigma", "1/m^2", "width of the holds' potential wells", F(o.climb.sigma), 0.0, true),
         real_param("u_bound", "rad/s, m/s", "input bound |u_i|", F(o.climb.u_bound), 0.0, true),
@@ -153,7 +156,7 @@ const std::vector<Parameter>& table() {
         real_param("r_grasp", "m", "a tip this close to a hold starts holding it", F(o.climb.metrics.r_grasp), 0.0, true),
         real_param("r_release", "m", "a holding tip lets go beyond this distance (>= r_grasp)", F(o.climb.metrics.r_release), 0.0, true),
         real_param("t_grasp_min", "s", "shortest holding interval that counts as a grasp", F(o.climb.metrics.t_grasp_min), 0.0, false),
-        int_param("min_support", "", "limbs that must hold once they have (0: no support rule)", F(o.climb.min_support), 0),
+        int_param("min_support", "", "limbs that must hold once they have (0: no support rule)", F(o.climb.min_support), 0, 32),
         real_param("support_grace", "s", "support below min_support for longer than this ends the run lost_support", F(o.climb.support_grace), 0.0, false),
         {{"start_on_holds", "", "true: the nominal pose fitted onto start holds (default); false: the nominal pose"},
          [](const RunOptions& o) { return std::string(o.climb.start_on_holds ? "true" : "false"); },
@@ -188,7 +191,7 @@ const std::vector<Parameter>& table() {
              else if (v == "fractional") o.solver.warm_start = WarmStart::Fractional;
              else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not keep, shift or fractional");
          }},
-        int_param("max_iterations", "", "iterations (nlopt: evaluations) per update, at most", F(o.solver.max_iterations), 1),
+        int_param("max_iterations", "", "iterations (nlopt: evaluations) per update, at most", F(o.solver.max_iterations), 1, kMaxIterations),
         real_param("kkt_tolerance", "", "converged below this KKT residual", F(o.solver.kkt_tolerance), 0.0, true),
         {{"nlopt_algorithm", "", "nlopt: slsqp, lbfgs or mma"},
          [](const RunOptions& o) { return o.solver.nlopt.algorithm; },
@@ -198,7 +201,7 @@ const std::vector<Parameter>& table() {
              o.solver.nlopt.algorithm = v;
          }},
         real_param("nlopt_max_seconds", "s", "nlopt: time budget per update (0: none; makes runs depend on the machine)", F(o.solver.nlopt.max_seconds), 0.0, false),
-        int_param("cgmres_kmax", "", "cgmres: GMRES iterations per update", F(o.solver.cgmres.kmax), 1),
+        int_param("cgmres_kmax", "", "cgmres: GMRES iterations per update", F(o.solver.cgmres.kmax), 1, kMaxGmresIterations),
         real_param("cgmres_zeta", "1/s", "cgmres: continuation gain (0: 0.5 / dt_ctrl)", F(o.solver.cgmres.zeta), 0.0, false),
     };
 #undef F
@@ -241,6 +244,17 @@ RunOptions make_run_options(const std::string& solver, double wall_goal_height, 
     if (o.climb.metrics.r_release < o.climb.metrics.r_grasp)
         throw std::invalid_argument(fmt::format("parameters 'r_release' ({}) / 'r_grasp' ({}): r_release must be >= r_grasp",
                                                 o.climb.metrics.r_release, o.climb.metrics.r_grasp));
+    // A run's length in control updates, in floating point first (the closed loop counts
+    // them in an int): at least one update, at most kMaxUpdates.
+    if (o.climb.dt_ctrl > o.climb.time_limit)
+        throw std::invalid_argument(fmt::format("parameters 'dt_ctrl' ({} s) / 'time_limit' ({} s): the update period is "
+                                                "longer than the whole run",
+                                                o.climb.dt_ctrl, o.climb.time_limit));
+    if (o.climb.time_limit / o.climb.dt_ctrl > kMaxUpdates)
+        throw std::invalid_argument(fmt::format("parameters 'time_limit' ({} s) / 'dt_ctrl' ({} s): {:.3g} control updates, "
+                                                "more than the {} a run may have",
+                                                o.climb.time_limit, o.climb.dt_ctrl, o.climb.time_limit / o.climb.dt_ctrl,
+                                                kMaxUpdates));
     // The horizon's stages must be longer than nothing the integrators can take.
     if (o.climb.horizon / o.climb.stages < 1e-4)
         throw std::invalid_argument("parameters 'horizon' / 'stages': stages shorter than 0.1 ms");

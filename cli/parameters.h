@@ -15,6 +15,13 @@
 
 namespace climb::cli {
 
+// Bounds on what a run may ask for (README "Limits"), beyond each parameter's own range:
+// make_run_options refuses more, before any solver runs.
+constexpr double kMaxUpdates = 1e6;        // control updates of one run: time_limit / dt_ctrl
+constexpr int kMaxStages = 1000;           // stages
+constexpr int kMaxIterations = 100000;     // max_iterations
+constexpr int kMaxGmresIterations = 1000;  // cgmres_kmax
+
 struct ParameterInfo {
     std::string name, unit, help;
 };

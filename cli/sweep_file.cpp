@@ -1,19 +1,14 @@
 #include "cli/sweep_file.h"
 
-#include <glob.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <set>
 #include <sstream>
 
-#include "cli/parameters.h"
-#include "cli/wall_file.h"
-#include "climbmpc/model.h"
-#include "solver/optimizer.h"
+#include "common/yaml_load.h"
 
 namespace climb::cli {
 
@@ -34,6 +29,12 @@ std::string scalar(const std::string& path, const YAML::Node& n, const std::stri
     return n.Scalar();
 }
 
+// A map's key: a plain name.
+std::string key_of(const std::string& path, const YAML::Node& n, const std::string& parent) {
+    if (!n.IsScalar()) fail(path, n, parent.empty() ? "<root>" : parent, "keys must be plain names");
+    return n.Scalar();
+}
+
 // A value or a list of values.
 std::vector<std::string> scalars(const std::string& path, const YAML::Node& n, const std::string& field) {
     std::vector<std::string> v;
@@ -51,7 +52,7 @@ const std::set<std::string> kBlockKeys = {"walls", "robots", "solvers", "integra
 void read_block(const std::string& path, const YAML::Node& n, SweepBlock& b, bool top) {
     if (!n.IsMap()) fail(path, n, top ? "sweep" : "sweeps[]", "expected a map of keys");
     for (const auto& kv : n) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = key_of(path, kv.first, top ? "" : "sweeps[]");
         const YAML::Node& v = kv.second;
         if (key == "walls") b.walls = scalars(path, v, key);
         else if (key == "robots") b.robots = scalars(path, v, key);
@@ -81,12 +82,19 @@ void read_block(const std::string& path, const YAML::Node& n, SweepBlock& b, boo
         } else if (key == "parameters") {
             if (!v.IsMap()) fail(path, v, key, "expected a map: name: value or name: [values]");
             for (const auto& p : v) {
-                const std::string name = p.first.as<std::string>();
-                if (!is_parameter(name)) fail(path, p.first, "parameters." + name, "unknown parameter (climb run --help lists them)");
+                const std::string name = key_of(path, p.first, "parameters");
+                // The names are checked against the parameter table by expand_sweep (at this
+                // line), so that reading a sweep file needs no solver.
                 auto it = std::find_if(b.parameters.begin(), b.parameters.end(), [&](const auto& e) { return e.first == name; });
                 std::vector<std::string> values = scalars(path, p.second, "parameters." + name);
-                if (it != b.parameters.end()) it->second = std::move(values);  // a block overrides the top level's
-                else b.parameters.emplace_back(name, std::move(values));
+                const int line = p.first.Mark().line + 1;
+                if (it != b.parameters.end()) {  // a block overrides the top level's
+                    it->second = std::move(values);
+                    b.parameter_lines[static_cast<std::size_t>(it - b.parameters.begin())] = line;
+                } else {
+                    b.parameters.emplace_back(name, std::move(values));
+                    b.parameter_lines.push_back(line);
+                }
             }
         } else if (top && (key == "name" || key == "description" || key == "sweeps")) {
             continue;
@@ -94,26 +102,6 @@ void read_block(const std::string& path, const YAML::Node& n, SweepBlock& b, boo
             fail(path, kv.first, key, "unknown key (known: name, description, sweeps, walls, robots, solvers, integrators, parameters, seeds, repeats)");
         }
     }
-}
-
-// Matching files as paths to open; `shown` gets them relative to the sweep file's
-// folder (what runs.csv records, the same wherever the project is checked out).
-std::vector<std::string> resolve_walls(const std::string& sweep_path, const std::string& pattern,
-                                       std::vector<std::string>& shown) {
-    const fs::path base = sweep_path.empty() ? fs::current_path() : fs::path(sweep_path).parent_path();
-    const fs::path p = fs::path(pattern).is_absolute() ? fs::path(pattern) : base / pattern;
-    glob_t g{};
-    const int rc = ::glob(p.c_str(), GLOB_ERR, nullptr, &g);
-    std::vector<std::string> files;
-    if (rc == 0)
-        for (std::size_t i = 0; i < g.gl_pathc; ++i) files.push_back(fs::path(g.gl_pathv[i]).lexically_normal().string());
-    globfree(&g);
-    std::sort(files.begin(), files.end());  // glob sorts too; this keeps it explicit
-    for (const std::string& f : files) {
-        const fs::path rel = fs::path(f).lexically_relative(base.empty() ? fs::path(".") : base);
-        shown.push_back(fs::path(pattern).is_absolute() || rel.empty() ? f : rel.string());
-    }
-    return files;
 }
 
 }  // namespace
@@ -124,7 +112,18 @@ Sweep parse_sweep(const std::string& text, const std::string& path) {
     s.text = text;
     YAML::Node root;
     try {
-        root = YAML::Load(text);
+        // Bounded first (common/yaml_load.h): YAML::Load alone takes what follows a
+        // first document without a word, and aliases of aliases without bound.
+        climb::common::YamlLimits limits;
+        limits.max_bytes = kMaxSweepFileBytes;
+        limits.kind = "sweep file";
+        const climb::common::YamlDocuments docs = climb::common::load_yaml(text, limits);
+        if (docs.second_document_line > 0)
+            throw SweepError(path + ":" + std::to_string(docs.second_document_line) +
+                             ": <yaml>: more than one YAML document (a sweep file is one)");
+        root = docs.first;
+    } catch (const climb::common::YamlLimitError& e) {
+        throw SweepError(path + (e.line() > 0 ? ":" + std::to_string(e.line()) + ": <yaml>: " : ": ") + e.what());
     } catch (const YAML::Exception& e) {
         throw SweepError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
     }
@@ -144,91 +143,54 @@ Sweep parse_sweep(const std::string& text, const std::string& path) {
     } else {
         s.blocks.push_back(top);
     }
-    for (const SweepBlock& b : s.blocks)
+    for (const SweepBlock& b : s.blocks) {
         if (b.walls.empty()) throw SweepError(path + ":" + std::to_string(b.line) + ": walls: no walls given");
+        // Each wall alone must not make too many runs; expand_sweep checks the walls too.
+        const std::uint64_t n = block_runs_per_wall(b);
+        if (n > kMaxSweepRuns)
+            throw SweepError(path + ":" + std::to_string(b.line) + ": " + describe_block_runs(b, 1, n) + ", more than the " +
+                             std::to_string(kMaxSweepRuns) + " a sweep may have");
+    }
     return s;
+}
+
+namespace {
+std::uint64_t saturating_product(std::uint64_t a, std::uint64_t b) {
+    if (a == 0 || b == 0) return 0;
+    return a > kSweepRunsSaturate / b ? kSweepRunsSaturate : a * b;
+}
+}  // namespace
+
+std::uint64_t block_runs_per_wall(const SweepBlock& b) {
+    std::uint64_t n = b.robots.empty() ? 1 : b.robots.size();
+    n = saturating_product(n, b.solvers.size());
+    n = saturating_product(n, b.integrators.size());
+    for (const auto& [name, values] : b.parameters) n = saturating_product(n, values.size());
+    n = saturating_product(n, b.seeds.size());
+    return saturating_product(n, static_cast<std::uint64_t>(std::max(b.repeats, 0)));
+}
+
+std::string describe_block_runs(const SweepBlock& b, std::size_t walls, std::uint64_t runs) {
+    std::string parts = std::to_string(walls) + (walls == 1 ? " wall" : " walls");
+    parts += " x " + (b.robots.empty() ? std::string("1 robot") : std::to_string(b.robots.size()) + " robots");
+    parts += " x " + std::to_string(b.solvers.size()) + " solvers x " + std::to_string(b.integrators.size()) + " integrators";
+    for (const auto& [name, values] : b.parameters) parts += " x " + std::to_string(values.size()) + " " + name;
+    parts += " x " + std::to_string(b.seeds.size()) + " seeds x " + std::to_string(b.repeats) + " repeats";
+    const std::string count = runs >= kSweepRunsSaturate ? "more than 10^18" : std::to_string(runs);
+    return count + " runs (" + parts + ")";
 }
 
 Sweep load_sweep(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SweepError(path + ": cannot open the sweep file");
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    if (!ec && size > kMaxSweepFileBytes)
+        throw SweepError(path + ": is " + std::to_string(size) + " bytes, more than the " +
+                         climb::common::byte_size(kMaxSweepFileBytes) + " a sweep file may have");
     std::ostringstream text;
     text << in.rdbuf();
     return parse_sweep(text.str(), path);
-}
-
-std::vector<RunSpec> expand_sweep(const Sweep& sweep) {
-    std::vector<RunSpec> runs;
-    std::set<std::string> ids;
-    std::map<std::string, std::shared_ptr<const climb::walls::Wall>> loaded;
-    const std::vector<std::string> solvers = climb::solver::optimizer_names();
-    for (const SweepBlock& b : sweep.blocks) {
-        const std::string at = sweep.path + ":" + std::to_string(b.line);
-        for (const std::string& r : b.robots)
-            if (!climb_model_find(r.c_str())) throw SweepError(at + ": robots: unknown robot '" + r + "' (climb robots lists them)");
-        for (const std::string& s : b.solvers)
-            if (std::find(solvers.begin(), solvers.end(), s) == solvers.end())
-                throw SweepError(at + ": solvers: unknown solver '" + s + "' (climb solvers lists them)");
-        for (const std::string& i : b.integrators)
-            if (i != "discrete" && i != "cvodes") throw SweepError(at + ": integrators: '" + i + "' is not discrete or cvodes");
-
-        std::vector<std::string> files, shown;
-        for (const std::string& pattern : b.walls) {
-            const std::vector<std::string> found = resolve_walls(sweep.path, pattern, shown);
-            if (found.empty()) throw SweepError(at + ": walls: '" + pattern + "' matches no file");
-            files.insert(files.end(), found.begin(), found.end());
-        }
-        // Parameter grid: every combination, the last parameter varying fastest.
-        std::vector<std::map<std::string, std::string>> grid{{}};
-        for (const auto& [name, values] : b.parameters) {
-            std::vector<std::map<std::string, std::string>> next;
-            for (const auto& g : grid)
-                for (const std::string& v : values) {
-                    auto e = g;
-                    e[name] = v;
-                    next.push_back(std::move(e));
-                }
-            grid = std::move(next);
-        }
-        for (std::size_t f = 0; f < files.size(); ++f) {
-            const std::string& file = files[f];
-            auto& wall = loaded[file];
-            if (!wall) wall = std::make_shared<const climb::walls::Wall>(climb::walls::load_wall(file));
-            const std::string hash = climb::walls::wall_hash(*wall);
-            // A block's own robots were checked above; a wall's is checked here.
-            const std::vector<std::string> robots =
-                b.robots.empty() ? std::vector<std::string>{climb::walls::robot_for(*wall, "")} : b.robots;
-            if (b.robots.empty() && !climb_model_find(robots[0].c_str()))
-                throw SweepError(shown[f] + ": robot: unknown robot '" + robots[0] + "' (climb robots lists them)");
-            for (const std::string& robot : robots)
-                for (const std::string& solver : b.solvers)
-                    for (const std::string& integrator : b.integrators)
-                        for (const auto& params : grid) {
-                            // Every value is checked now, not when its run comes up.
-                            try {
-                                make_run_options(solver, wall->goal_height, wall->sigma ? &*wall->sigma : nullptr, params);
-                            } catch (const std::exception& e) {
-                                throw SweepError(at + ": " + e.what());
-                            }
-                            for (unsigned seed : b.seeds)
-                                for (int rep = 0; rep < b.repeats; ++rep) {
-                                    RunSpec r;
-                                    r.wall_file = shown[f];
-                                    r.wall = wall;
-                                    r.wall_hash = hash;
-                                    r.robot = robot;
-                                    r.solver = solver;
-                                    r.integrator = integrator;
-                                    r.parameters = params;
-                                    r.seed = seed;
-                                    r.repeat = rep;
-                                    r.run_id = make_run_id(r);
-                                    if (ids.insert(r.run_id).second) runs.push_back(std::move(r));
-                                }
-                        }
-        }
-    }
-    return runs;
 }
 
 }  // namespace climb::cli

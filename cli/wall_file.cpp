@@ -11,12 +11,15 @@
 #include <fstream>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <utility>
 
 #include "common/edit_distance.h"
 #include "common/yaml_entry.h"
+#include "common/yaml_load.h"
 
 namespace climb::walls {
 
@@ -78,8 +81,8 @@ public:
                 wall.robot = *s;
             }
         }
-        const auto width = positive(required(top, root, "width"));
-        const auto height = positive(required(top, root, "height"));
+        const auto width = at_most(positive(required(top, root, "width")), kMaxWallSize, "m");
+        const auto height = at_most(positive(required(top, root, "height")), kMaxWallSize, "m");
         if (width) wall.width = *width;
         if (height) wall.height = *height;
         if (auto e = required(top, root, "goal_height")) {
@@ -173,6 +176,7 @@ private:
     }
 
     std::optional<double> number(const Entry& e) {
+        last_number_ = e;
         const std::optional<double> value = climb::common::plain_number(e.node);
         if (!value) {
             report(e, "expected a number, got " + describe(e.node));
@@ -193,6 +197,14 @@ private:
             return std::nullopt;
         }
         return v;
+    }
+
+    // A value above `limit` is reported (and dropped: what depends on it is not checked).
+    std::optional<double> at_most(std::optional<double> v, double limit, const char* unit) {
+        if (!v || *v <= limit) return v;
+        report(last_number_, format_number(*v) + " " + unit + " is more than the " + format_number(limit) + " " + unit +
+                                 " a wall may have");
+        return std::nullopt;
     }
 
     std::optional<int> integer(const Entry& e) {
@@ -226,6 +238,12 @@ private:
     };
 
     void read_holds(const Entry& e, Wall& wall, std::optional<double> width, std::optional<double> height) {
+        if (e.node.IsSequence() && e.node.size() > kMaxHolds) {
+            // Checked at all, so many holds would only make a run too slow to wait for.
+            report(e, std::to_string(e.node.size()) + " holds, more than the " + std::to_string(kMaxHolds) +
+                          " a wall may have");
+            return;
+        }
         const std::vector<Entry> items = sequence(e);
         if (e.node.IsSequence() && items.empty()) report(e, "must list at least one hold");
         std::vector<HoldRead> read;
@@ -300,36 +318,41 @@ private:
             }
         }
 
-        // Holds at one spot: sweep in x so that a dense wall costs n log n, not n^2.
-        std::vector<std::size_t> by_x;
-        for (std::size_t i = 0; i < read.size(); ++i) {
-            if (read[i].has_xy) by_x.push_back(i);
-        }
-        std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) {
-            return read[a].hold.x < read[b].hold.x || (read[a].hold.x == read[b].hold.x && a < b);
-        });
-        std::vector<std::pair<std::size_t, std::size_t>> close;
-        for (std::size_t a = 0; a < by_x.size(); ++a) {
-            for (std::size_t b = a + 1; b < by_x.size(); ++b) {
-                const Hold& p = read[by_x[a]].hold;
-                const Hold& q = read[by_x[b]].hold;
-                if (q.x - p.x >= kSameSpot) break;
-                if (std::hypot(q.x - p.x, q.y - p.y) < kSameSpot) {
-                    close.emplace_back(std::min(by_x[a], by_x[b]), std::max(by_x[a], by_x[b]));
+        // Holds at one spot: each hold is reported once, against the first hold (in file
+        // order) it is closer than 1 mm to, so a pile of n holds is n - 1 lines, not n^2 / 2.
+        // Found through a grid of 1 mm cells: a hold's partners are in its 3 x 3 cells.
+        std::map<std::pair<long long, long long>, std::vector<std::size_t>> cells;
+        // (Clamped: a hold far out of a wall whose size did not read is still a cell.)
+        const auto cell_of = [](double v) { return static_cast<long long>(std::clamp(std::floor(v / kSameSpot), -1e15, 1e15)); };
+        for (std::size_t j = 0; j < read.size(); ++j) {
+            if (!read[j].has_xy) continue;
+            const Hold& q = read[j].hold;
+            const long long cx = cell_of(q.x), cy = cell_of(q.y);
+            std::size_t first = read.size();
+            for (long long dx = -1; dx <= 1; ++dx) {
+                for (long long dy = -1; dy <= 1; ++dy) {
+                    const auto it = cells.find({cx + dx, cy + dy});
+                    if (it == cells.end()) continue;
+                    // In file order: the first close one of a cell is its earliest.
+                    for (std::size_t i : it->second) {
+                        if (i >= first) break;
+                        if (std::hypot(q.x - read[i].hold.x, q.y - read[i].hold.y) < kSameSpot) {
+                            first = i;
+                            break;
+                        }
+                    }
                 }
             }
-        }
-        std::sort(close.begin(), close.end());
-        for (const auto& [i, j] : close) {
-            const Hold& p = read[i].hold;
-            const Hold& q = read[j].hold;
+            cells[{cx, cy}].push_back(j);
+            if (first == read.size()) continue;
+            const Hold& p = read[first].hold;
             const auto id_of = [&](const HoldRead& r) {
                 return r.has_id ? "hold " + std::to_string(r.hold.id) : r.entry.field;
             };
             char apart[32];
             std::snprintf(apart, sizeof apart, "%.3g", 1e3 * std::hypot(q.x - p.x, q.y - p.y));
-            report(read[j].entry, id_of(read[j]) + " is at the same spot as " + id_of(read[i]) + " (" +
-                                      read[i].entry.field + "): " + apart + " mm apart, closer than 1 mm");
+            report(read[j].entry, id_of(read[j]) + " is at the same spot as " + id_of(read[first]) + " (" +
+                                      read[first].entry.field + "): " + apart + " mm apart, closer than 1 mm");
         }
     }
 
@@ -396,12 +419,15 @@ private:
         }
         const std::vector<Entry> items = sequence(e);
         if (items.empty()) report(e, "must name at least one hold (leave the key out for a goal_height climb)");
+        // Sets, not searches of the lists: a long list against many holds stays n log n.
+        std::set<int> ids, listed;
+        for (const Hold& h : wall.holds) ids.insert(h.id);
         for (const Entry& item : items) {
             const auto id = integer(item);
             if (!id) continue;
-            if (!wall.find_hold(*id)) {
+            if (!ids.count(*id)) {
                 report(item, "unknown hold " + std::to_string(*id) + " (no hold has this id)");
-            } else if (std::find(wall.finish.begin(), wall.finish.end(), *id) != wall.finish.end()) {
+            } else if (!listed.insert(*id).second) {
                 report(item, "hold " + std::to_string(*id) + " listed twice");
                 continue;
             }
@@ -435,6 +461,7 @@ private:
 
     std::string file_;
     std::vector<WallIssue> issues_;
+    Entry last_number_;  // the entry number() read last (at_most's message names it)
 };
 
 // A scalar as YAML text that reads back as the same string.
@@ -462,22 +489,27 @@ std::string format_number(double value) {
 
 Wall parse_wall(const std::string& yaml_text, const std::string& path_for_messages) {
     Checker checker(path_for_messages);
-    std::vector<YAML::Node> docs;
+    climb::common::YamlDocuments docs;
     try {
-        docs = YAML::LoadAll(yaml_text);
+        // Not YAML::LoadAll: bounded first (common/yaml_load.h says what it refuses).
+        climb::common::YamlLimits limits;
+        limits.max_bytes = kMaxWallFileBytes;
+        limits.kind = "wall file";
+        docs = climb::common::load_yaml(yaml_text, limits);
+    } catch (const climb::common::YamlLimitError& e) {
+        checker.report(e.line(), e.line() > 0 ? "<yaml>" : "<file>", e.what());
+        throw WallError(checker.issues());
     } catch (const YAML::Exception& e) {
         checker.report(e.mark.is_null() ? 0 : e.mark.line + 1, "<yaml>", e.msg);
         throw WallError(checker.issues());
     }
-    if (docs.empty() || docs.front().IsNull()) {
+    if (docs.first.IsNull()) {
         checker.report(1, "<root>", "empty file: no wall in it");
         throw WallError(checker.issues());
     }
     // A trailing "---" yields an empty second document; only real content is an error.
-    for (std::size_t i = 1; i < docs.size(); ++i) {
-        if (!docs[i].IsNull()) checker.report(docs[i].Mark().line + 1, "<yaml>", "more than one YAML document");
-    }
-    Wall wall = checker.check(docs.front());
+    if (docs.second_document_line > 0) checker.report(docs.second_document_line, "<yaml>", "more than one YAML document");
+    Wall wall = checker.check(docs.first);
     if (!checker.issues().empty()) {
         // In file order, as a reader fixes them (cross-checks are found after the fields).
         std::vector<WallIssue> issues = checker.issues();
@@ -496,6 +528,13 @@ Wall load_wall(const std::string& path) {
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw WallError({WallIssue{path, 0, "<file>", "cannot open for reading"}});
+    // Not read at all when it is too large to be a wall (parse_wall says the same of text).
+    const auto size = std::filesystem::file_size(path, ignored);
+    if (!ignored && size > kMaxWallFileBytes) {
+        throw WallError({WallIssue{path, 0, "<file>", "is " + std::to_string(size) + " bytes, more than the " +
+                                                          climb::common::byte_size(kMaxWallFileBytes) +
+                                                          " a wall file may have"}});
+    }
     std::ostringstream text;
     text << in.rdbuf();
     return parse_wall(text.str(), path);

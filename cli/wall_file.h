@@ -1,6 +1,7 @@
 // Reading, checking and writing wall files (YAML; the format is walls/README.md).
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -8,6 +9,13 @@
 #include "cli/wall.h"
 
 namespace climb::walls {
+
+// What a wall file may hold at most (walls/README.md, "Limits"): checked before anything
+// else reads it, so that no file makes a reader, a run or a picture take unbounded time
+// or memory.
+constexpr std::size_t kMaxWallFileBytes = 8u << 20;  // the file
+constexpr std::size_t kMaxHolds = 10000;              // holds of one wall
+constexpr double kMaxWallSize = 100.0;                // m, width and height
 
 // One problem found in a wall file.
 struct WallIssue {

@@ -10,6 +10,6 @@ target_include_directories(climb_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(climb_common PUBLIC Threads::Threads)
 
 # YAML messages for the wall and robot file readers (codegen may use it: it is below codegen).
-add_library(climb_yaml_entry STATIC yaml_entry.cpp)
+add_library(climb_yaml_entry STATIC yaml_entry.cpp yaml_load.cpp)
 target_include_directories(climb_yaml_entry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(climb_yaml_entry PUBLIC yaml-cpp)

@@ -35,6 +35,13 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
             throw std::invalid_argument(std::string("climb: ") + name + " has " + std::to_string(w->per_limb.size()) +
                                         " weights, robot " + m.name + " has " + std::to_string(nt) + " limbs");
 
+    // The run's length in updates, checked in floating point: a cast of more than an int
+    // holds is undefined (it made runs of 0 updates).
+    const double steps_wanted = o.time_limit / o.dt_ctrl;
+    if (!(o.dt_ctrl > 0) || !(steps_wanted >= 0) || !(steps_wanted < 1e9))
+        throw std::invalid_argument("climb: time_limit " + std::to_string(o.time_limit) + " s over dt_ctrl " +
+                                    std::to_string(o.dt_ctrl) + " s is not a number of updates a run can have");
+
     Ocp ocp = reference_ocp(m);
     ocp.stages = o.stages;
     ocp.horizon = o.horizon;
@@ -57,6 +64,11 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     // No floor weight, no lift: the start as the fit left it.
     const double lift = o.floor_weight > 0 ? start_lift_weight : 0.0;
     const StartPose start = fit_start_pose(m, wall, o.start_holds, o.start_on_holds, o.bounds, lift);
+    // A goal the start already reaches is no climb (it would be "climbed" at 0 s).
+    if (o.finish_holds.empty() && start.x[m.nlinks + 1] >= o.goal_height)
+        throw std::invalid_argument("climb: goal_height " + std::to_string(o.goal_height) +
+                                    " m is not above the start's waist height " + std::to_string(start.x[m.nlinks + 1]) +
+                                    " m: nothing to climb");
     std::vector<double> x = start.x;
     if (o.start_perturbation > 0) {
         std::mt19937_64 rng(o.seed);
@@ -127,7 +139,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     int plan_age = 0;
     long iterations = 0;
     double t = 0.0;
-    const int steps = static_cast<int>(std::ceil(o.time_limit / o.dt_ctrl - 1e-9));
+    const int steps = static_cast<int>(std::ceil(steps_wanted - 1e-9));
     for (int step = 0; step <= steps; ++step) {
         t = step * o.dt_ctrl;
         samples.push_back({t, tips, x[m.nlinks + 1]});

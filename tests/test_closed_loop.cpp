@@ -207,7 +207,7 @@ TEST(ClimbOptions, PerLimbWeightsTakeTheMostSpecificValue) {
 // The MoonBoard rule in the loop: a wall whose finish hold is within a hand's reach above
 // its start hold ends "climbed" when a hand has grasped it, at that grasp's start, and
 // the loop stops there. goal_height is below the start waist: without finish holds the
-// run would be climbed at t = 0, so the finish rule, not the goal, decides.
+// run is refused (nothing to climb), so the finish rule, not the goal, decides.
 TEST(ClosedLoop, AHandOnAFinishHoldEndsTheClimbAtThatGrasp) {
     const climb_model* m = climb_model_find("patent10");
     ASSERT_NE(m, nullptr);
@@ -237,12 +237,16 @@ TEST(ClosedLoop, AHandOnAFinishHoldEndsTheClimbAtThatGrasp) {
     const double stop = (r.updates) * o.dt_ctrl;
     EXPECT_NEAR(stop, first + o.metrics.t_grasp_min - o.dt_ctrl, 1e-9);
 
-    // Without finish holds the waist, already above goal_height, ends it at once.
+    // Without finish holds the waist is already above goal_height: no climb to make, and
+    // refused before any update (it used to be "climbed" at 0 s).
     o.finish_holds.clear();
-    const ClimbResult by_goal = climb::solver::climb(*m, wall, o);
-    EXPECT_EQ(by_goal.status, "climbed");
-    EXPECT_EQ(by_goal.metrics.climb_time, 0.0);
-    EXPECT_EQ(by_goal.updates, 0);
+    try {
+        climb::solver::climb(*m, wall, o);
+        ADD_FAILURE() << "a goal below the start was run";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("goal_height 0.5"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("nothing to climb"), std::string::npos) << e.what();
+    }
 
     // A finish hold no hand may use is refused.
     o.finish_holds = {0};
