@@ -55,7 +55,7 @@ add_library(climb_cli STATIC
 add_dependencies(climb_cli climb_git_revision)
 target_include_directories(climb_cli PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(climb_cli PUBLIC climb_walls climb_solver climb_csv fmt::fmt nlohmann_json::nlohmann_json
-                      PRIVATE climb_common PkgConfig::XXHASH)
+                      PRIVATE climb_common climb_yaml_entry PkgConfig::XXHASH)
 
 add_executable(climb main.cpp)
 target_include_directories(climb PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

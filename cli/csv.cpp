@@ -2,6 +2,7 @@
 
 #include <csv.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -29,6 +30,35 @@ void on_row(int, void* out) {
     auto* c = static_cast<Collector*>(out);
     c->rows.push_back(std::move(c->current));
     c->current.clear();
+}
+
+// Where each row starts, as libcsv splits them: rows end at a line break outside quotes,
+// and blank lines make no row.
+std::vector<int> row_lines(const std::string& text, std::size_t length) {
+    std::vector<int> lines;
+    int line = 1;
+    bool in_row = false, in_quotes = false;
+    for (std::size_t i = 0; i < length; ++i) {
+        const char ch = text[i];
+        if (!in_row) {
+            if (ch == '\n') {
+                ++line;
+                continue;
+            }
+            if (ch == '\r') continue;
+            in_row = true;
+            lines.push_back(line);
+        }
+        if (ch == '"') {
+            in_quotes = !in_quotes;
+        } else if (ch == '\n') {
+            ++line;
+            if (!in_quotes) in_row = false;
+        } else if (ch == '\r' && !in_quotes) {
+            in_row = false;
+        }
+    }
+    return lines;
 }
 
 }  // namespace
@@ -74,6 +104,9 @@ CsvFile parse_csv(const std::string& text, const std::string& name) {
     csv_free(&p);
     if (!ok) throw std::runtime_error(name + ": not valid CSV (" + csv_strerror(error) + ")");
     file.rows = std::move(c.rows);
+    file.lines = row_lines(text, complete);
+    if (file.lines.size() != file.rows.size()) file.lines.clear();
+    file.cut_line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(complete), '\n'));
     return file;
 }
 

@@ -17,6 +17,10 @@ struct CsvFile {
     std::vector<CsvRow> rows;   // the header first, if the file has one
     bool ends_in_newline = true;  // false: the last line was cut short (a crash mid-write)
     std::size_t complete_bytes = 0;  // bytes up to the end of the last complete line
+    // The 1-based line each row starts on (a quoted field may hold line breaks), and the
+    // line of the cut-short part when !ends_in_newline; empty if they could not be told.
+    std::vector<int> lines;
+    int cut_line = 0;
 };
 
 // Throws std::runtime_error naming the file on I/O or parse errors.

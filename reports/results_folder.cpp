@@ -2,6 +2,8 @@
 
 
 #include <algorithm>
+#include <cmath>
+#include <initializer_list>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,25 +28,126 @@ std::string slurp(const std::string& path) {
     return s.str();
 }
 
-std::vector<int> parse_ints(const std::string& s) {
+// A results CSV file read strictly (README "Reports and compare": a damaged folder is
+// refused): every row whole, as many fields as the header, no header again, no cut-short
+// last line; messages name the file and line.
+struct Table {
+    std::string path;
+    std::vector<std::string> header;
+    std::map<std::string, std::size_t> index;
+    Rows rows;               // without the header
+    std::vector<int> lines;  // each row's line
+
+    [[noreturn]] void fail(std::size_t row, const std::string& column, const std::string& message) const {
+        throw ResultsReadError(path + ":" + std::to_string(lines[row]) + ": " + (column.empty() ? "" : column + ": ") +
+                               message);
+    }
+    const std::string& at(std::size_t row, const std::string& column) const {
+        static const std::string empty;
+        const auto it = index.find(column);
+        return it == index.end() ? empty : rows[row][it->second];
+    }
+    bool has(const std::string& column) const { return index.count(column) > 0; }
+};
+
+Table read_table(const std::string& path, std::initializer_list<const char*> required, const char* repair_hint) {
+    climb::cli::CsvFile f;
+    try {
+        f = climb::cli::read_csv(path);
+    } catch (const std::runtime_error& e) {
+        throw ResultsReadError(e.what());
+    }
+    Table t;
+    t.path = path;
+    if (f.rows.empty()) {
+        if (!f.ends_in_newline) throw ResultsReadError(path + ":1: the header is cut short (no line end)");
+        throw ResultsReadError(path + ": empty (no header)");
+    }
+    if (f.lines.size() != f.rows.size()) {  // cannot happen with libcsv's rows; numbered by row then
+        f.lines.clear();
+        for (std::size_t i = 0; i < f.rows.size(); ++i) f.lines.push_back(static_cast<int>(i) + 1);
+    }
+    t.header = f.rows.front();
+    for (std::size_t i = 0; i < t.header.size(); ++i) {
+        if (!t.index.emplace(t.header[i], i).second)
+            throw ResultsReadError(path + ":" + std::to_string(f.lines[0]) + ": column '" + t.header[i] + "' twice in the header");
+    }
+    for (const char* c : required)
+        if (!t.index.count(c)) throw ResultsReadError(path + ":" + std::to_string(f.lines[0]) + ": no column '" + c + "'");
+    if (!f.ends_in_newline)
+        throw ResultsReadError(path + ":" + std::to_string(f.cut_line) + ": the last row is cut short (no line end" +
+                               (repair_hint ? std::string(": ") + repair_hint : std::string()) + ")");
+    t.rows.assign(std::make_move_iterator(f.rows.begin() + 1), std::make_move_iterator(f.rows.end()));
+    t.lines.assign(f.lines.begin() + 1, f.lines.end());
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+        if (t.rows[i] == t.header) t.fail(i, "", "the header again (two files joined?)");
+        if (t.rows[i].size() != t.header.size())
+            t.fail(i, "", "has " + std::to_string(t.rows[i].size()) + " fields, the header " + std::to_string(t.header.size()) +
+                              " (a row cut short or joined?)");
+    }
+    return t;
+}
+
+// A figure: empty (not measured) or a finite number.
+std::optional<double> figure(const Table& t, std::size_t row, const std::string& column) {
+    const std::string& text = t.at(row, column);
+    if (text.empty()) return std::nullopt;
+    const auto v = to_number(text);
+    if (!v || !std::isfinite(*v)) t.fail(row, column, "'" + text + "' is not a finite number");
+    return v;
+}
+
+std::optional<int> integer(const Table& t, std::size_t row, const std::string& column) {
+    const auto v = figure(t, row, column);
+    if (!v) return std::nullopt;
+    if (*v != std::floor(*v) || std::fabs(*v) > 2e9) t.fail(row, column, "'" + t.at(row, column) + "' is not an integer");
+    return static_cast<int>(*v);
+}
+
+// runs.csv's hold sequences: limbs separated by ';', hold ids by ' '.
+std::vector<int> parse_ints(const Table& t, std::size_t row, const std::string& column, const std::string& s) {
     std::vector<int> out;
-    std::istringstream in(s);
-    int v;
-    while (in >> v) out.push_back(v);
+    std::size_t i = 0;
+    while (i < s.size()) {
+        const std::size_t j = std::min(s.find(' ', i), s.size());
+        if (j > i) {
+            const std::string item = s.substr(i, j - i);
+            const auto v = to_number(item);
+            if (!v || *v != std::floor(*v) || std::fabs(*v) > 2e9)
+                t.fail(row, column, "'" + item + "' is not a hold id (an integer)");
+            out.push_back(static_cast<int>(*v));
+        }
+        i = j + 1;
+    }
     return out;
 }
 
-int to_int(const std::string& s) {
-    const auto v = to_number(s);
-    return v ? static_cast<int>(*v) : 0;
+// meta.json as `climb sweep` writes it (cli/meta.cpp): what the reports read of it must
+// have its type, or they would stop on it (nlohmann's type_error) instead of refusing it.
+void check_meta(const std::string& path, const nlohmann::json& meta) {
+    if (!meta.is_object()) throw ResultsReadError(path + ": not a JSON object (meta.json is {\"climbmpc_version\": ...})");
+    const auto fail = [&](const std::string& key, const char* expected, const nlohmann::json& v) {
+        throw ResultsReadError(path + ": '" + key + "' must be " + expected + ", got " +
+                               v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).substr(0, 80));
+    };
+    for (const char* k : {"climbmpc_version", "git_revision", "compiler", "build_type", "cxx_flags", "cpu", "command",
+                          "start_time", "end_time", "sweep_file", "sweep"}) {
+        const auto it = meta.find(k);
+        if (it != meta.end() && !it->is_null() && !it->is_string()) fail(k, "a string", *it);
+    }
+    for (const char* k : {"cores", "jobs"}) {
+        const auto it = meta.find(k);
+        if (it != meta.end() && !it->is_null() && !it->is_number_integer()) fail(k, "an integer", *it);
+    }
+    if (const auto it = meta.find("runs"); it != meta.end()) {
+        if (!it->is_object()) fail("runs", "an object", *it);
+        for (const auto& [k, v] : it->items())
+            if (!v.is_number_integer() || v.get<long long>() < 0) fail("runs." + k, "an integer >= 0", v);
+    }
 }
 
-// Column index by name.
-std::map<std::string, std::size_t> index_of(const std::vector<std::string>& header) {
-    std::map<std::string, std::size_t> m;
-    for (std::size_t i = 0; i < header.size(); ++i) m.emplace(header[i], i);
-    return m;
-}
+const char* const kResumeHint = "a sweep stopped while writing it? climb sweep --resume moves the cut line aside";
+
 
 }  // namespace
 
@@ -82,27 +185,37 @@ Results read_results(const std::string& dir) {
     if (!fs::is_directory(dir)) throw ResultsReadError(dir + ": not a folder");
     const std::string runs_path = dir + "/runs.csv";
     if (!fs::exists(runs_path)) throw ResultsReadError(dir + ": no runs.csv (is it a results folder?)");
-    Rows rows = read_csv_rows(runs_path);
-    if (rows.empty()) throw ResultsReadError(runs_path + ": empty (no header)");
-    res.header = rows.front();
-    for (const char* required : {"run_id", "wall", "wall_hash", "robot", "solver", "climbed", "status"}) {
-        if (std::find(res.header.begin(), res.header.end(), required) == res.header.end())
-            throw ResultsReadError(runs_path + ": no column '" + required + "'");
-    }
+    const Table t = read_table(runs_path, {"run_id", "wall", "wall_hash", "robot", "solver", "climbed", "status"}, kResumeHint);
+    res.header = t.header;
     {
-        const auto idx = index_of(res.header);
-        const auto a = idx.find("integrator"), b = idx.find("seed");
-        if (a != idx.end() && b != idx.end())
+        const auto a = t.index.find("integrator"), b = t.index.find("seed");
+        if (a != t.index.end() && b != t.index.end())
             for (std::size_t i = a->second + 1; i < b->second; ++i) res.parameter_columns.push_back(res.header[i]);
     }
-    for (std::size_t i = 1; i < rows.size(); ++i) {
-        const auto& row = rows[i];
-        if (row.size() != res.header.size())
-            throw ResultsReadError(runs_path + ": row " + std::to_string(i + 1) + " has " + std::to_string(row.size()) +
-                                   " fields, the header " + std::to_string(res.header.size()));
+    // The figures runs.csv has (README "Results folder"): each empty or a number.
+    static const char* const kIntegers[] = {"grade_index", "problem_id", "seed", "repeat", "planned_moves", "n_grasps",
+                                            "support_min", "downward_regrasps", "max_limbs_in_flight", "start_off_holds",
+                                            "updates", "solver_failures"};
+    static const char* const kReals[] = {"climb_time_s", "best_height_m", "support_ge2_frac", "support_ge3_frac",
+                                         "lost_support_s", "floor_depth_m", "floor_plan_depth_m", "floor_violation_s",
+                                         "iterations_mean", "final_cost", "solve_ms_mean", "solve_ms_median", "solve_ms_p95",
+                                         "solve_ms_max", "rt_factor", "run_s"};
+    std::map<std::string, std::size_t> row_of_id;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+        const auto& row = t.rows[i];
         Run r;
         for (std::size_t c = 0; c < row.size(); ++c) r.columns[res.header[c]] = row[c];
         r.run_id = r.get("run_id");
+        if (r.run_id.empty()) t.fail(i, "run_id", "empty");
+        if (const auto [it, added] = row_of_id.emplace(r.run_id, i); !added)
+            t.fail(i, "run_id", r.run_id + " again (also line " + std::to_string(t.lines[it->second]) + ")");
+        for (const char* c : kIntegers) integer(t, i, c);
+        for (const char* c : kReals) figure(t, i, c);
+        for (const char* c : {"climbed", "plannable"}) {
+            const std::string& v = r.get(c);
+            if (v != "true" && v != "false" && !(v.empty() && std::string(c) == "plannable"))
+                t.fail(i, c, "'" + v + "' is not true or false");
+        }
         r.wall = r.get("wall");
         r.wall_hash = r.get("wall_hash");
         r.robot = r.get("robot");
@@ -111,52 +224,57 @@ Results read_results(const std::string& dir) {
         r.status = r.get("status");
         r.error = r.get("error");
         r.climbed = r.get("climbed") == "true";
-        if (r.climbed) r.climb_time_s = to_number(r.get("climb_time_s"));
-        r.best_height_m = to_number(r.get("best_height_m")).value_or(0);
-        r.solve_ms_median = to_number(r.get("solve_ms_median")).value_or(0);
-        r.solve_ms_p95 = to_number(r.get("solve_ms_p95")).value_or(0);
-        r.rt_factor = to_number(r.get("rt_factor")).value_or(0);
-        r.n_grasps = to_int(r.get("n_grasps"));
-        r.support_min = to_int(r.get("support_min"));
-        r.updates = to_int(r.get("updates"));
-        r.solver_failures = to_int(r.get("solver_failures"));
+        if (r.climbed) r.climb_time_s = figure(t, i, "climb_time_s");
+        r.best_height_m = figure(t, i, "best_height_m").value_or(0);
+        r.solve_ms_median = figure(t, i, "solve_ms_median").value_or(0);
+        r.solve_ms_p95 = figure(t, i, "solve_ms_p95").value_or(0);
+        r.rt_factor = figure(t, i, "rt_factor").value_or(0);
+        r.n_grasps = integer(t, i, "n_grasps").value_or(0);
+        r.support_min = integer(t, i, "support_min").value_or(0);
+        r.updates = integer(t, i, "updates").value_or(0);
+        r.solver_failures = integer(t, i, "solver_failures").value_or(0);
         r.limbs = climb::cli::split_list(r.get("limbs"), ';');
-        for (const std::string& seq : climb::cli::split_list(r.get("hold_sequences"), ';')) r.hold_sequences.push_back(parse_ints(seq));
+        for (const std::string& seq : climb::cli::split_list(r.get("hold_sequences"), ';'))
+            r.hold_sequences.push_back(parse_ints(t, i, "hold_sequences", seq));
         r.hold_sequences.resize(std::max(r.hold_sequences.size(), r.limbs.size()));
         r.grade = r.get("grade");
-        if (const auto g = to_number(r.get("grade_index"))) r.grade_index = static_cast<int>(*g);
+        r.grade_index = integer(t, i, "grade_index");
         if (r.get("plannable") == "true") r.plannable = true;
         else if (r.get("plannable") == "false") r.plannable = false;
-        if (const auto m = to_number(r.get("planned_moves"))) r.planned_moves = static_cast<int>(*m);
-        for (const std::string& seq : climb::cli::split_list(r.get("plan_sequences"), ';')) r.plan_sequences.push_back(parse_ints(seq));
+        r.planned_moves = integer(t, i, "planned_moves");
+        for (const std::string& seq : climb::cli::split_list(r.get("plan_sequences"), ';'))
+            r.plan_sequences.push_back(parse_ints(t, i, "plan_sequences", seq));
         res.runs.push_back(std::move(r));
     }
 
     // grasps.csv: the hold choice with times. Its per-limb order is the hold sequence.
     const std::string grasps_path = dir + "/grasps.csv";
     if (fs::exists(grasps_path)) {
-        Rows g = read_csv_rows(grasps_path);
+        const Table g = read_table(grasps_path, {"run_id", "limb", "hold_id", "start_s", "end_s"}, kResumeHint);
         std::map<std::string, Run*> by_id;
         for (Run& r : res.runs) {
             by_id[r.run_id] = &r;
             r.has_grasp_rows = true;
         }
-        const auto idx = g.empty() ? std::map<std::string, std::size_t>{} : index_of(g.front());
-        for (const char* col : {"run_id", "limb", "hold_id", "start_s", "end_s"})
-            if (!g.empty() && !idx.count(col)) throw ResultsReadError(grasps_path + ": no column '" + col + "'");
+        std::map<std::vector<std::string>, std::size_t> seen;  // a row given twice is damage
         std::map<std::string, std::vector<std::vector<int>>> seqs;
-        for (std::size_t i = 1; i < g.size(); ++i) {
-            const auto& row = g[i];
-            if (row.size() != g.front().size()) throw ResultsReadError(grasps_path + ": row " + std::to_string(i + 1) + " is short");
-            const auto it = by_id.find(row[idx.at("run_id")]);
-            if (it == by_id.end()) continue;  // a run without its runs.csv row (cut short)
+        for (std::size_t i = 0; i < g.rows.size(); ++i) {
+            if (const auto [it, added] = seen.emplace(g.rows[i], i); !added)
+                g.fail(i, "", "the same grasp again (also line " + std::to_string(g.lines[it->second]) + ")");
             Grasp gr;
-            gr.limb = to_int(row[idx.at("limb")]);
-            if (idx.count("limb_name")) gr.limb_name = row[idx.at("limb_name")];
-            gr.hold = to_int(row[idx.at("hold_id")]);
-            gr.start_s = to_number(row[idx.at("start_s")]).value_or(0);
-            gr.end_s = to_number(row[idx.at("end_s")]).value_or(0);
-            if (gr.limb < 0 || gr.limb >= 64) throw ResultsReadError(grasps_path + ": row " + std::to_string(i + 1) + ": bad limb");
+            const auto limb = integer(g, i, "limb"), hold = integer(g, i, "hold_id");
+            const auto start = figure(g, i, "start_s"), end = figure(g, i, "end_s");
+            if (!limb || *limb < 0 || *limb >= 64) g.fail(i, "limb", "'" + g.at(i, "limb") + "' is not a limb (0..63)");
+            if (!hold) g.fail(i, "hold_id", "empty");
+            if (!start) g.fail(i, "start_s", "empty");
+            if (!end) g.fail(i, "end_s", "empty");
+            const auto it = by_id.find(g.at(i, "run_id"));
+            if (it == by_id.end()) continue;  // a run without its runs.csv row (the sweep stopped before it)
+            gr.limb = *limb;
+            gr.limb_name = g.at(i, "limb_name");
+            gr.hold = *hold;
+            gr.start_s = *start;
+            gr.end_s = *end;
             it->second->grasps.push_back(gr);
         }
         // A limb's grasps in time order (the file's order is that of their ends).
@@ -186,6 +304,7 @@ Results read_results(const std::string& dir) {
         } catch (const nlohmann::json::exception& e) {
             throw ResultsReadError(meta_path + ": not valid JSON (" + e.what() + ")");
         }
+        check_meta(meta_path, res.meta);
     } else {
         res.meta = nlohmann::json::object();
         res.notes.push_back("no meta.json: versions unknown");
@@ -223,30 +342,25 @@ std::vector<double> read_solve_times(const std::string& dir, const std::string& 
     std::vector<double> out;
     const std::string path = dir + "/solve_times/" + run_id + ".csv";
     if (!fs::exists(path)) return out;
-    const Rows rows = read_csv_rows(path);
-    if (rows.empty()) return out;
-    const auto idx = index_of(rows.front());
-    const auto col = idx.find("solve_ms");
-    if (col == idx.end()) throw ResultsReadError(path + ": no column 'solve_ms'");
-    for (std::size_t i = 1; i < rows.size(); ++i)
-        if (col->second < rows[i].size())
-            if (const auto v = to_number(rows[i][col->second])) out.push_back(*v);
+    const Table t = read_table(path, {"solve_ms"}, nullptr);
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+        const auto v = figure(t, i, "solve_ms");
+        // A NaN made compare's rank loop spin for ever: every time is a number >= 0.
+        if (!v || *v < 0) t.fail(i, "solve_ms", "'" + t.at(i, "solve_ms") + "' is not a solve time (a number >= 0)");
+        out.push_back(*v);
+    }
     return out;
 }
 
 std::optional<WaistTrace> read_waist_trace(const std::string& dir, const std::string& run_id) {
     const std::string path = dir + "/trace/" + run_id + ".csv";
     if (!fs::exists(path)) return std::nullopt;
-    const Rows rows = read_csv_rows(path);
-    if (rows.empty()) return std::nullopt;
-    const auto idx = index_of(rows.front());
-    const auto t = idx.find("t_s"), y = idx.find("joint0_y");  // joint 0 is the waist
-    if (t == idx.end() || y == idx.end()) return std::nullopt;
+    const Table t = read_table(path, {}, nullptr);
+    if (!t.has("t_s") || !t.has("joint0_y")) return std::nullopt;  // joint 0 is the waist
     WaistTrace w;
-    for (std::size_t i = 1; i < rows.size(); ++i) {
-        if (rows[i].size() <= std::max(t->second, y->second)) continue;
-        const auto tv = to_number(rows[i][t->second]), yv = to_number(rows[i][y->second]);
-        if (!tv || !yv) continue;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+        const auto tv = figure(t, i, "t_s"), yv = figure(t, i, "joint0_y");
+        if (!tv || !yv) t.fail(i, !tv ? "t_s" : "joint0_y", "empty");
         w.t_s.push_back(*tv);
         w.y_m.push_back(*yv);
     }

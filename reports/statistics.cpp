@@ -9,9 +9,16 @@
 
 namespace climb::reports {
 
+namespace {
+// A strict weak order with NaN last: `<` alone is none once a NaN is in (std::sort may
+// then run past the ends). The results-folder reader refuses non-finite figures; this
+// keeps the statistics safe for any caller.
+bool before(double a, double b) { return a < b || (!std::isnan(a) && std::isnan(b)); }
+}  // namespace
+
 double quantile(std::vector<double> s, double q) {
     if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
-    std::sort(s.begin(), s.end());
+    std::sort(s.begin(), s.end(), before);
     return common::quantile_sorted(s, std::clamp(q, 0.0, 1.0));
 }
 
@@ -24,10 +31,11 @@ MannWhitney mann_whitney_u(const std::vector<double>& x, const std::vector<doubl
     pooled.reserve(x.size() + y.size());
     for (double v : x) pooled.emplace_back(v, 0);
     for (double v : y) pooled.emplace_back(v, 1);
-    std::sort(pooled.begin(), pooled.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::sort(pooled.begin(), pooled.end(), [](const auto& a, const auto& b) { return before(a.first, b.first); });
     double rank_sum_x = 0, tie_term = 0;
+    // (j starts past i: a NaN equals nothing, not even itself, and must not stall the loop.)
     for (std::size_t i = 0; i < pooled.size();) {
-        std::size_t j = i;
+        std::size_t j = i + 1;
         while (j < pooled.size() && pooled[j].first == pooled[i].first) ++j;
         const double t = static_cast<double>(j - i);
         const double mean_rank = (static_cast<double>(i + 1) + static_cast<double>(j)) / 2;
@@ -52,10 +60,10 @@ MannWhitney mann_whitney_u(const std::vector<double>& x, const std::vector<doubl
 std::vector<double> average_ranks(const std::vector<double>& v) {
     std::vector<std::size_t> order(v.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return before(v[a], v[b]); });
     std::vector<double> ranks(v.size());
     for (std::size_t i = 0; i < order.size();) {
-        std::size_t j = i;
+        std::size_t j = i + 1;  // past i, as above
         while (j < order.size() && v[order[j]] == v[order[i]]) ++j;
         const double mean_rank = (static_cast<double>(i + 1) + static_cast<double>(j)) / 2;
         for (std::size_t k = i; k < j; ++k) ranks[order[k]] = mean_rank;

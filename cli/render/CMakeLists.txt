@@ -21,5 +21,5 @@ target_include_directories(climb_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(climb_render PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(climb_render PUBLIC climb_walls
                       PRIVATE climb_csv PkgConfig::OSMESA PNG::PNG Freetype::Freetype GIF::GIF yaml-cpp
-                              CLI11::CLI11 climb_common)
+                              CLI11::CLI11 climb_common climb_yaml_entry)
 

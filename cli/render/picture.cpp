@@ -207,8 +207,10 @@ Image ClimbPainter::draw(const View& v) {
     const Rgba axis = rgb(0x9a9a9a);
     for (auto [a, b] : {std::pair<Vec2, Vec2>{{px0, py0}, {px1, py0}}, {{px1, py0}, {px1, py1}}, {{px1, py1}, {px0, py1}}, {{px0, py1}, {px0, py0}}})
         gl.segment(S(a), S(b), 1.0 * u * k, axis);
-    const double ystep = wall.height > 3 ? 0.5 : 0.25;
-    for (double y = 0; y <= wall.height + 1e-9; y += ystep) {
+    // Ticks every 0.25 or 0.5 m on walls of climbing size, fewer on taller ones (at most
+    // about 20: a loop over every half metre of a very tall wall would not end in time).
+    const double ystep = wall.height > 10 ? nice_step(wall.height, 10) : wall.height > 3 ? 0.5 : 0.25;
+    for (double y = 0; y <= wall.height + 1e-9 && std::isfinite(ystep) && ystep > 0; y += ystep) {
         const Vec2 a = P({-wall.width / 2, y});
         const bool major = std::fabs(y - std::round(y)) < 1e-9;
         gl.segment(S({a.x - (major ? 7 : 4) * u, a.y}), S({a.x, a.y}), 1.0 * u * k, axis);
@@ -515,7 +517,7 @@ Image ClimbPainter::draw(const View& v) {
         }
         // Time axis.
         const double step = nice_step(tmax, v.frame ? 5 : 8);
-        for (double t = 0; t <= tmax + 1e-9; t += step) {
+        for (double t = 0; t <= tmax + 1e-9 && std::isfinite(step) && step > 0; t += step) {
             gl.segment(S({TX(t), ty1}), S({TX(t), ty1 + 4 * u}), 1.0 * u * k, axis);
             text(TX(t), ty1 + 5 * u, fixed(t, step < 1 ? 1 : 0), fs(10), kMutedText, 0.5, 0);
         }

@@ -3,12 +3,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <set>
 
 #include "cli/csv.h"
 #include "cli/wall_file.h"
+#include "common/yaml_load.h"
 
 namespace fs = std::filesystem;
 
@@ -20,8 +24,8 @@ double number(const std::string& text, const std::string& what) {
     char* end = nullptr;
     errno = 0;
     const double v = std::strtod(begin, &end);
-    if (text.empty() || end == begin || *end != '\0' || errno == ERANGE)
-        throw SceneError(what + ": not a number: '" + text + "'");
+    if (text.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+        throw SceneError(what + ": not a finite number: '" + text + "'");
     return v;
 }
 
@@ -100,7 +104,16 @@ std::vector<std::string> list_runs(const std::string& results_dir) {
 std::vector<Bone> read_robot_bones(const std::string& robot_file) {
     YAML::Node doc;
     try {
-        doc = YAML::LoadFile(robot_file);
+        std::ifstream in(robot_file, std::ios::binary);
+        if (!in) throw SceneError(robot_file + ": cannot open");
+        std::ostringstream text;
+        text << in.rdbuf();
+        climb::common::YamlLimits limits;
+        limits.max_bytes = 1u << 20;
+        limits.kind = "robot file";
+        doc = climb::common::load_yaml(text.str(), limits).first;  // bounded (common/yaml_load.h)
+    } catch (const SceneError&) {
+        throw;
     } catch (const std::exception& e) {
         throw SceneError(robot_file + ": " + e.what());
     }

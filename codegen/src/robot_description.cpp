@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "common/yaml_entry.h"
+#include "common/yaml_load.h"
 
 namespace climb::codegen {
 
@@ -76,6 +77,7 @@ Entry at_key(const Fields& fields, const std::string& key) {
 class Loader {
 public:
     explicit Loader(std::string file) : file_(std::move(file)) {}
+    Loader(std::string file, std::string text) : file_(std::move(file)), text_(std::move(text)), has_text_(true) {}
 
     RobotDescription load() const {
         const YAML::Node doc = read_document();
@@ -102,23 +104,36 @@ private:
         std::error_code ignored;
         // An ifstream "opens" a directory and reads nothing from it.
         if (std::filesystem::is_directory(file_, ignored)) fail(whole_file, "is a directory");
-        std::ifstream in(file_);
-        if (!in) fail(whole_file, "cannot open for reading");
-        std::vector<YAML::Node> docs;
+        std::string text = text_;
+        if (!has_text_) {
+            std::ifstream in(file_, std::ios::binary);
+            if (!in) fail(whole_file, "cannot open for reading");
+            const auto size = std::filesystem::file_size(file_, ignored);
+            if (!ignored && size > kMaxRobotFileBytes)
+                fail(whole_file, "is " + std::to_string(size) + " bytes, more than the " +
+                                     climb::common::byte_size(kMaxRobotFileBytes) + " a robot file may have");
+            std::ostringstream all;
+            all << in.rdbuf();
+            text = all.str();
+        }
+        climb::common::YamlDocuments docs;
         try {
-            docs = YAML::LoadAll(in);
-        } catch (const YAML::ParserException& e) {
+            // Not YAML::LoadAll, which yaml-cpp 0.7 can send into an endless loop:
+            // bounded first (common/yaml_load.h).
+            climb::common::YamlLimits limits;
+            limits.max_bytes = kMaxRobotFileBytes;
+            limits.kind = "robot file";
+            docs = climb::common::load_yaml(text, limits);
+        } catch (const climb::common::YamlLimitError& e) {
+            fail(Entry{YAML::Node(), e.line() > 0 ? "<yaml>" : "<file>", e.line()}, e.what());
+        } catch (const YAML::Exception& e) {
             fail(Entry{YAML::Node(), "<yaml>", e.mark.is_null() ? 0 : e.mark.line + 1}, e.msg);
         }
-        if (docs.empty()) fail(Entry{YAML::Node(), kRootField, 1}, "empty file: no YAML document");
+        if (docs.first.IsNull()) fail(Entry{YAML::Node(), kRootField, 1}, "empty file: no YAML document");
         // A trailing "---" yields an empty second document; only real content is an error.
-        for (std::size_t i = 1; i < docs.size(); ++i) {
-            if (!docs[i].IsNull()) {
-                fail(Entry{docs[i], "<yaml>", docs[i].Mark().line + 1},
-                     "more than one YAML document");
-            }
-        }
-        return docs.front();
+        if (docs.second_document_line > 0)
+            fail(Entry{YAML::Node(), "<yaml>", docs.second_document_line}, "more than one YAML document");
+        return docs.first;
     }
 
     // The entries of a map; any key not in `allowed`, or given twice, is an error.
@@ -226,8 +241,8 @@ private:
         }
         if (const auto substeps = find(dynamics, "substeps")) {
             robot.substeps = integer(*substeps);
-            if (robot.substeps < 1) {
-                fail(*substeps, "must be >= 1, got " + std::to_string(robot.substeps));
+            if (robot.substeps < 1 || robot.substeps > kMaxSubsteps) {
+                fail(*substeps, "must be in 1.." + std::to_string(kMaxSubsteps) + ", got " + std::to_string(robot.substeps));
             }
         }
         if (const auto qh = find(dynamics, "qh")) {
@@ -253,7 +268,9 @@ private:
         // Parents are resolved once all names are known: a parent may come later in the file.
         std::vector<Entry> parents;
         std::vector<std::string> parent_names;
-        for (const Entry& item : nonempty_sequence(e)) {
+        const std::vector<Entry> items = nonempty_sequence(e);
+        if (items.size() > kMaxLinks) fail(items[kMaxLinks], "too many links: at most " + std::to_string(kMaxLinks));
+        for (const Entry& item : items) {
             const Fields fs = fields(item, {"name", "parent", "length", "limits", "nominal"});
             Link link;
             const Entry name = required(fs, "name");
@@ -357,11 +374,17 @@ private:
     }
 
     std::string file_;
+    std::string text_;       // the file's text, when given (parse_robot)
+    bool has_text_ = false;
 };
 
 }  // namespace
 
 RobotDescription load_robot(const std::string& path) { return Loader(path).load(); }
+
+RobotDescription parse_robot(const std::string& text, const std::string& path_for_messages) {
+    return Loader(path_for_messages, text).load();
+}
 
 std::vector<int> links_parent_first(const RobotDescription& robot) {
     const int n = static_cast<int>(robot.links.size());

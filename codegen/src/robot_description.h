@@ -3,6 +3,7 @@
 // nothing about a particular robot is written in code.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -70,6 +71,14 @@ private:
 
 // Reads and validates a robot file. Throws RobotFileError naming file, line and field.
 RobotDescription load_robot(const std::string& path);
+// The same from the file's text (`path_for_messages` names it in errors).
+RobotDescription parse_robot(const std::string& text, const std::string& path_for_messages);
+
+// What a robot file may hold at most: beyond these the generated model (its code size,
+// its step) would not be worth generating.
+constexpr std::size_t kMaxRobotFileBytes = 1u << 20;
+constexpr std::size_t kMaxLinks = 64;
+constexpr int kMaxSubsteps = 1000;
 
 // Links in an order where every parent comes before its children (for building
 // absolute angles). The description must be valid (acyclic).
