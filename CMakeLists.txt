@@ -10,6 +10,7 @@ endif()
 
 option(CLIMB_NATIVE "Optimise for this CPU (-O3 -march=native)" OFF)
 option(CLIMB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CLIMB_FUZZ "Build only the libFuzzer targets of the file readers (clang; tests/fuzz, scripts/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(CLIMB_NATIVE)
@@ -28,6 +29,12 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+
+# The fuzz targets alone: a few reader sources each, nothing else of the project.
+if(CLIMB_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 # Generated code lives here, in the build tree only.
 set(CLIMB_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)

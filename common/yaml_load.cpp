@@ -115,7 +115,7 @@ private:
     std::map<YAML::anchor_t, std::uint64_t> sizes_;
     std::uint64_t total_ = 0;
     int documents_ = 0;
-    std::size_t last_start_ = 0;
+    int last_start_ = 0;
     bool root_seen_ = false;
     int second_line_ = 0;
 };

@@ -103,3 +103,12 @@ add_executable(climb_planner_tests test_planner.cpp)
 target_compile_definitions(climb_planner_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(climb_planner_tests PRIVATE climb_cli GTest::gtest GTest::gtest_main Threads::Threads)
 gtest_discover_tests(climb_planner_tests DISCOVERY_TIMEOUT 60)
+
+# Hostile input (issue 14): what the readers of walls, sweeps, robot files and results
+# folders refuse, and the run limits; a reader that hangs again fails by the timeout.
+add_executable(climb_hostile_tests test_hostile_input.cpp)
+target_compile_definitions(climb_hostile_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(climb_hostile_tests PRIVATE climb_cli climb_reports climb_render climb_codegen_core
+                      climb_yaml_entry GTest::gtest GTest::gtest_main)
+gtest_discover_tests(climb_hostile_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp:print_suppressions=0")

@@ -1,0 +1,73 @@
+# broken: 33 tips, one more than allowed
+name: many
+base:
+  name: waist
+  nominal: [0.0, 0.9]
+links:
+  - {name: l0, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l1, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l2, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l3, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l4, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l5, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l6, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l7, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l8, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l9, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l10, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l11, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l12, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l13, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l14, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l15, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l16, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l17, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l18, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l19, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l20, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l21, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l22, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l23, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l24, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l25, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l26, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l27, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l28, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l29, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l30, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l31, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+  - {name: l32, parent: waist, length: 0.1, limits: [-3.0, 3.0]}
+tips:
+  - {name: t0, link: l0}
+  - {name: t1, link: l1}
+  - {name: t2, link: l2}
+  - {name: t3, link: l3}
+  - {name: t4, link: l4}
+  - {name: t5, link: l5}
+  - {name: t6, link: l6}
+  - {name: t7, link: l7}
+  - {name: t8, link: l8}
+  - {name: t9, link: l9}
+  - {name: t10, link: l10}
+  - {name: t11, link: l11}
+  - {name: t12, link: l12}
+  - {name: t13, link: l13}
+  - {name: t14, link: l14}
+  - {name: t15, link: l15}
+  - {name: t16, link: l16}
+  - {name: t17, link: l17}
+  - {name: t18, link: l18}
+  - {name: t19, link: l19}
+  - {name: t20, link: l20}
+  - {name: t21, link: l21}
+  - {name: t22, link: l22}
+  - {name: t23, link: l23}
+  - {name: t24, link: l24}
+  - {name: t25, link: l25}
+  - {name: t26, link: l26}
+  - {name: t27, link: l27}
+  - {name: t28, link: l28}
+  - {name: t29, link: l29}
+  - {name: t30, link: l30}
+  - {name: t31, link: l31}
+  - {name: t32, link: l32}

@@ -1,0 +1,9 @@
+# broken: a limb starts on a hold that does not exist
+name: bad_start
+width: 1.6
+height: 4.2
+goal_height: 3.0
+start: {0: 1, 1: 99}
+holds:
+  - {id: 0, x: 0.0, y: 0.0, stability: 0.8}
+  - {id: 1, x: 0.3, y: 0.0, stability: 0.8}
