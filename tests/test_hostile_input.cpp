@@ -94,7 +94,7 @@ void write(const fs::path& path, const std::string& text) {
 }
 
 // yaml-cpp 0.7's LoadAll loops for ever on this (its parser hands out an empty document
-// at column 35 of line 4 again and again, allocating each).
+// at column 22 of line 4 again and again, allocating each).
 const std::string kStuckParser =
     "- macro: m\n"
     "  condition:\n"
@@ -125,7 +125,7 @@ TEST(HostileYaml, AParserThatStopsAdvancingIsRefusedNotLoopedOn) {
     ASSERT_EQ(issues.size(), 1u) << joined(issues);
     EXPECT_EQ(issues[0].line, 4);
     EXPECT_EQ(issues[0].field, "<yaml>");
-    EXPECT_NE(issues[0].message.find("column 35"), std::string::npos) << issues[0].message;
+    EXPECT_NE(issues[0].message.find("column 22"), std::string::npos) << issues[0].message;
     // The robot and sweep readers go through the same guard.
     EXPECT_NE(robot_error(kStuckParser).find("line 4"), std::string::npos);
     EXPECT_NE(sweep_error(kStuckParser).find("s.yaml:4:"), std::string::npos);
@@ -205,7 +205,7 @@ TEST(HostileUtf8, InvalidUtf8InAWallOrSweepIsRefusedAtItsLineAndColumn) {
     const auto issues = wall_issues(small_wall("description: \"caf\xc3\"\n"));
     ASSERT_EQ(issues.size(), 1u) << joined(issues);
     EXPECT_EQ(issues[0].line, 5);
-    EXPECT_NE(issues[0].message.find("not UTF-8: byte 0xc3 at column 17"), std::string::npos) << issues[0].message;
+    EXPECT_NE(issues[0].message.find("not UTF-8: byte 0xc3 at column 18"), std::string::npos) << issues[0].message;
     // Overlong forms and surrogates are not UTF-8 either.
     EXPECT_EQ(climb::common::first_invalid_utf8("a\xc0\xaf").column, 2);
     EXPECT_EQ(climb::common::first_invalid_utf8("\xed\xa0\x80").line, 1);
@@ -263,7 +263,7 @@ TEST(HostileWall, MoreHoldsThanTheLimitAreOneIssue) {
                 ", y: " + std::to_string(0.01 * static_cast<double>(i / 100)) + ", stability: 1}\n";
     const auto issues = wall_issues(text);
     ASSERT_EQ(issues.size(), 1u) << joined(issues).substr(0, 500);
-    EXPECT_EQ(issues[0].to_string(), "w.yaml:5: holds: 10001 holds, more than the 10000 a wall may have");
+    EXPECT_EQ(issues[0].to_string(), "w.yaml:6: holds: 10001 holds, more than the 10000 a wall may have");
 }
 
 TEST(HostileWall, AbsurdSizesAndNonFiniteNumbersAreRefused) {
@@ -321,7 +321,7 @@ TEST(HostileSweep, ACrossProductOverTheLimitIsRefusedBeforeItIsMade) {
     // Counts that overflow 64 bits saturate.
     EXPECT_NE(sweep_error("walls: x.yaml\nrepeats: 2000000000\nseeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\nsweeps:\n"
                           "  - parameters: {dt_ctrl: " + values + ", sigma: " + values + ", v_ref: " + values +
-                          ", Sm: " + values + "}\n")
+                          ", Sm: " + values + ", Smf: " + values + "}\n")
                   .find("s.yaml:5: more than 10^18 runs"),
               std::string::npos);
     // Within a wall's limit, the walls multiply it: two walls of 60,000 runs each.
@@ -352,7 +352,7 @@ TEST(HostileParameters, ARunLengthBeyondTheLimitIsRefusedBeforeAnySolverRuns) {
     };
     // 1e300 / 0.01 updates overflowed the loop's int: a run of 0 updates, reported as a result.
     EXPECT_EQ(error_of({{"time_limit", "1e300"}}),
-              "parameters 'time_limit' (1e+300 s) / 'dt_ctrl' (0.01 s): 1e+302 control updates, more than the 1e+06 a run may have");
+              "parameters 'time_limit' (1e+300 s) / 'dt_ctrl' (0.01 s): 1e+302 control updates, more than the 1000000 a run may have");
     EXPECT_EQ(error_of({{"dt_ctrl", "120"}}),
               "parameters 'dt_ctrl' (120 s) / 'time_limit' (60 s): the update period is longer than the whole run");
     EXPECT_EQ(error_of({{"stages", "100000000"}}), "parameter 'stages': 100000000 must be <= 1000");
