@@ -23,7 +23,7 @@ run_target() {  # name
   local t="$1" work="$build/corpus/$1"
   mkdir -p "$work"
   # -timeout: one input over 10 s is a hang; -rss_limit_mb: the readers' bounds are far below.
-  if ! "$build/$t" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! "$build/tests/fuzz/$t" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
       -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" \
       >"$build/$t.log" 2>&1; then
     echo "fuzz: $t FAILED (log $build/$t.log; input in $build/artifacts/):" >&2

@@ -23,6 +23,7 @@ packages=(
   libplplot-dev            # report plots (PLplot's C++ binding, its built-in svg device)
   libxml2-dev              # tests: libxml2's HTML parser checks report.html and compare.html
   libgtest-dev libgmock-dev  # tests
+  clang libclang-rt-14-dev # tests: libFuzzer (clang's) for the fuzz targets of the file readers (scripts/fuzz.sh)
   libbenchmark-dev         # benchmark programs
 )
 # Not installed here, used by hand while writing the reports: chromium (headless

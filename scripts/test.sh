@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: installs dependencies, builds, and runs the whole test suite
 # twice, once in a normal release build and once under AddressSanitizer and
-# UndefinedBehaviorSanitizer. Build trees: build/release and build/asan.
+# UndefinedBehaviorSanitizer, then fuzzes the file readers for a bounded time
+# (scripts/fuzz.sh). Build trees: build/release, build/asan and build/fuzz.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -27,3 +28,9 @@ asan_skip+='|Report\.ReducedDefaultSweep|Compare\.(DegradedCopy|SolveTimeRegress
 asan_skip+='|CgmresClimbing\.ClimbsTheGridWall|NloptClosedLoop|Planner\.GridWallIsClimbable'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   run_suite asan "$asan_skip" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLIMB_SANITIZE=ON
+
+# The readers of files from outside (walls, sweeps, robot files, results folders) under
+# libFuzzer, from their seed corpora (tests/fuzz/corpus/): a small build of their sources
+# alone, then CLIMB_FUZZ_SECONDS (20) per target, two at a time. A crash, hang or
+# out-of-memory input fails the run (scripts/fuzz.sh says what to do with it).
+bash scripts/fuzz.sh
