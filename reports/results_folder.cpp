@@ -2,6 +2,7 @@
 
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <initializer_list>
 #include <cstdlib>
@@ -206,7 +207,15 @@ Results read_results(const std::string& dir) {
         Run r;
         for (std::size_t c = 0; c < row.size(); ++c) r.columns[res.header[c]] = row[c];
         r.run_id = r.get("run_id");
-        if (r.run_id.empty()) t.fail(i, "run_id", "empty");
+        // Both name files of the folder (solve_times/<run_id>.csv, walls/<wall_hash>.yaml):
+        // only what climb writes, so a damaged row cannot point outside it.
+        if (r.run_id.empty() || !std::all_of(r.run_id.begin(), r.run_id.end(), [](unsigned char c) {
+                return std::isalnum(c) || c == '_' || c == '.' || c == '-';
+            }))
+            t.fail(i, "run_id", "'" + r.run_id + "' is not a run id (letters, digits, '_', '.', '-')");
+        const std::string& hash = r.get("wall_hash");
+        if (hash.size() != 16 || !std::all_of(hash.begin(), hash.end(), [](unsigned char c) { return std::isxdigit(c); }))
+            t.fail(i, "wall_hash", "'" + hash + "' is not a wall hash (16 hex digits)");
         if (const auto [it, added] = row_of_id.emplace(r.run_id, i); !added)
             t.fail(i, "run_id", r.run_id + " again (also line " + std::to_string(t.lines[it->second]) + ")");
         for (const char* c : kIntegers) integer(t, i, c);

@@ -20,11 +20,12 @@ cmake --build "$build" -j "$(nproc)"
 
 mkdir -p "$build/artifacts"
 run_target() {  # name
-  local t="$1" work="$build/corpus/$1"
+  local t="$1" work="$build/corpus/$1" dict=tests/fuzz/yaml.dict
+  [ "$t" = fuzz_results ] && dict=tests/fuzz/results.dict
   mkdir -p "$work"
   # -timeout: one input over 10 s is a hang; -rss_limit_mb: the readers' bounds are far below.
   if ! "$build/tests/fuzz/$t" "$work" "tests/fuzz/corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" \
+      -max_len=65536 -dict="$dict" -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" \
       >"$build/$t.log" 2>&1; then
     echo "fuzz: $t FAILED (log $build/$t.log; input in $build/artifacts/):" >&2
     tail -n 40 "$build/$t.log" >&2

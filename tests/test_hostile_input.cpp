@@ -304,7 +304,7 @@ TEST(HostileRobot, SubstepsAndLinksAreBounded) {
     robot.insert(robot.find('\n', at) + 1, "  substeps: 1000000000\n");
     const std::string err = robot_error(robot);
     EXPECT_NE(err.find("dynamics.substeps"), std::string::npos) << err;
-    EXPECT_NE(err.find("must be in 1..1000, got 1000000000"), std::string::npos) << err;
+    EXPECT_NE(err.find("must be <= 1000, got 1000000000"), std::string::npos) << err;
 }
 
 // --- sweeps and parameters ---------------------------------------------------------------
@@ -396,8 +396,8 @@ struct Folder {
     fs::path dir;
     explicit Folder(const std::string& name) : dir(scratch("results_" + name)) {
         write(dir / "runs.csv", std::string(kRunsHeader) +
-                                    "r1,tiny,tiny.yaml,aa,patent10,rti,discrete,0.01,0,0,true,1.5,1.2,2,hand;foot,2 1;0,150,0.25,0.5,2,climbed,\n"
-                                    "r2,tiny,tiny.yaml,aa,patent10,sqp,discrete,0.01,0,0,false,,0.7,1,hand;foot,2;,300,0.3,0.6,1.6,not_climbed,\"a, \"\"quoted\"\"\nerror\"\n");
+                                    "r1,tiny,tiny.yaml,00000000000000aa,patent10,rti,discrete,0.01,0,0,true,1.5,1.2,2,hand;foot,2 1;0,150,0.25,0.5,2,climbed,\n"
+                                    "r2,tiny,tiny.yaml,00000000000000aa,patent10,sqp,discrete,0.01,0,0,false,,0.7,1,hand;foot,2;,300,0.3,0.6,1.6,not_climbed,\"a, \"\"quoted\"\"\nerror\"\n");
         write(dir / "grasps.csv", "run_id,limb,limb_name,hold_id,start_s,end_s\nr1,0,hand,2,0,1\nr1,0,hand,1,1,1.5\nr1,1,foot,0,0,1.5\n"
                                   "r2,0,hand,2,0.5,2\n");
         write(dir / "solve_times/r1.csv", "update,solve_ms\n0,0.25\n1,0.5\n2,0.25\n");
@@ -460,13 +460,19 @@ TEST(HostileResults, ShortRowsDuplicatesAndHeadersAgainAreRefused) {
     }
     {
         const Folder f("duplicate_row");
-        f.append("runs.csv", "r1,tiny,tiny.yaml,aa,patent10,rti,discrete,0.01,0,0,true,1.5,1.2,2,hand;foot,2 1;0,150,0.25,0.5,2,climbed,\n");
+        f.append("runs.csv", "r1,tiny,tiny.yaml,00000000000000aa,patent10,rti,discrete,0.01,0,0,true,1.5,1.2,2,hand;foot,2 1;0,150,0.25,0.5,2,climbed,\n");
         EXPECT_EQ(f.read_error(), f.path("runs.csv") + ":5: run_id: r1 again (also line 2)");
     }
     {
         const Folder f("header_again");
         f.append("runs.csv", kRunsHeader);
         EXPECT_EQ(f.read_error(), f.path("runs.csv") + ":5: the header again (two files joined?)");
+    }
+    {
+        // Ids name files of the folder: one that leads out of it is damage.
+        const Folder f("run_id_path");
+        f.append("runs.csv", "../../etc/x,tiny,tiny.yaml,00000000000000aa,patent10,rti,discrete,0.01,0,0,false,,0.7,1,hand;foot,2;,1,0.3,0.6,1.6,not_climbed,\n");
+        EXPECT_EQ(f.read_error(), f.path("runs.csv") + ":5: run_id: '../../etc/x' is not a run id (letters, digits, '_', '.', '-')");
     }
     {
         const Folder f("grasp_twice");

@@ -241,8 +241,11 @@ private:
         }
         if (const auto substeps = find(dynamics, "substeps")) {
             robot.substeps = integer(*substeps);
-            if (robot.substeps < 1 || robot.substeps > kMaxSubsteps) {
-                fail(*substeps, "must be in 1.." + std::to_string(kMaxSubsteps) + ", got " + std::to_string(robot.substeps));
+            if (robot.substeps > kMaxSubsteps) {
+                fail(*substeps, "must be <= " + std::to_string(kMaxSubsteps) + ", got " + std::to_string(robot.substeps));
+            }
+            if (robot.substeps < 1) {
+                fail(*substeps, "must be >= 1, got " + std::to_string(robot.substeps));
             }
         }
         if (const auto qh = find(dynamics, "qh")) {
