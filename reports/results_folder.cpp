@@ -142,8 +142,13 @@ void check_meta(const std::string& path, const nlohmann::json& meta) {
     }
     if (const auto it = meta.find("runs"); it != meta.end()) {
         if (!it->is_object()) fail("runs", "an object", *it);
-        for (const auto& [k, v] : it->items())
-            if (!v.is_number_integer() || v.get<long long>() < 0) fail("runs." + k, "an integer >= 0", v);
+        for (const char* k : {"total", "skipped_resumed", "finished", "climbed", "errors"}) {
+            const auto v = it->find(k);
+            if (v != it->end() && (!v->is_number_integer() || v->get<long long>() < 0))
+                fail(std::string("runs.") + k, "an integer >= 0", *v);
+        }
+        if (const auto v = it->find("interrupted"); v != it->end() && !v->is_boolean())
+            fail("runs.interrupted", "true or false", *v);
     }
 }
 
@@ -209,13 +214,15 @@ Results read_results(const std::string& dir) {
         r.run_id = r.get("run_id");
         // Both name files of the folder (solve_times/<run_id>.csv, walls/<wall_hash>.yaml):
         // only what climb writes, so a damaged row cannot point outside it.
-        if (r.run_id.empty() || !std::all_of(r.run_id.begin(), r.run_id.end(), [](unsigned char c) {
-                return std::isalnum(c) || c == '_' || c == '.' || c == '-';
-            }))
+        const auto file_name_safe = [](const std::string& v) {
+            return !v.empty() && v.front() != '.' && std::all_of(v.begin(), v.end(), [](unsigned char c) {
+                       return std::isalnum(c) || c == '_' || c == '.' || c == '-';
+                   });
+        };
+        if (!file_name_safe(r.run_id))
             t.fail(i, "run_id", "'" + r.run_id + "' is not a run id (letters, digits, '_', '.', '-')");
-        const std::string& hash = r.get("wall_hash");
-        if (hash.size() != 16 || !std::all_of(hash.begin(), hash.end(), [](unsigned char c) { return std::isxdigit(c); }))
-            t.fail(i, "wall_hash", "'" + hash + "' is not a wall hash (16 hex digits)");
+        if (!file_name_safe(r.get("wall_hash")))
+            t.fail(i, "wall_hash", "'" + r.get("wall_hash") + "' is not a wall hash (hex digits)");
         if (const auto [it, added] = row_of_id.emplace(r.run_id, i); !added)
             t.fail(i, "run_id", r.run_id + " again (also line " + std::to_string(t.lines[it->second]) + ")");
         for (const char* c : kIntegers) integer(t, i, c);
