@@ -31,6 +31,7 @@
 #include "climbmpc/model.h"
 #include "reports/report_command.h"
 #include "solver/optimizer.h"
+#include "common/yaml_load.h"
 
 namespace fs = std::filesystem;
 using namespace climb::cli;
@@ -137,6 +138,9 @@ int run_command(const std::string& wall_file, const std::string& robot, const st
                 bool trace, bool images, bool resume, bool force, bool strict) {
     RunSpec spec;
     try {
+        // runs.csv, meta.json and the reports are UTF-8 text (a sweep checks its walls' names too).
+        if (climb::common::first_invalid_utf8(wall_file).line > 0)
+            throw std::invalid_argument(wall_file + ": the file name is not UTF-8: rename it");
         spec.wall = std::make_shared<const climb::walls::Wall>(climb::walls::load_wall(wall_file));
         spec.wall_hash = climb::walls::wall_hash(*spec.wall);
         spec.wall_file = wall_file;

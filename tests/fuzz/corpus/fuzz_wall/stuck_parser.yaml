@@ -1,0 +1,6 @@
+- macro: m
+  condition:
+    (a in (
+"/usr/local/bin/x.sh",
+    "-c"
+    )  )
