@@ -131,6 +131,20 @@ TEST(HostileYaml, AParserThatStopsAdvancingIsRefusedNotLoopedOn) {
     EXPECT_NE(sweep_error(kStuckParser).find("s.yaml:4:"), std::string::npos);
 }
 
+// Found by fuzz_wall on the readers before this guard (a mutated walls/ladder.yaml, 90 s):
+// a line that starts with ',' alone sends yaml-cpp 0.7's LoadAll into its endless loop.
+TEST(HostileYaml, ALeadingCommaFoundByTheFuzzerIsRefused) {
+    for (const auto& [text, line] : std::vector<std::pair<std::string, int>>{
+             {",\n", 1}, {"# climbmpc wall file\n,  y: 0,    stability: 0.789}\n  - {id: 2, x: -0.3}\n", 2}}) {
+        const auto issues = wall_issues(text);
+        ASSERT_EQ(issues.size(), 1u) << joined(issues);
+        EXPECT_EQ(issues[0].to_string(), "w.yaml:" + std::to_string(line) +
+                                             ": <yaml>: not YAML that can be read from column 1 on (the parser stops "
+                                             "here: a syntax error)");
+        EXPECT_NE(robot_error(text).find("line " + std::to_string(line)), std::string::npos);
+    }
+}
+
 TEST(HostileYaml, DeepNestingIsRefusedWithItsLine) {
     for (int depth : {65, 5000}) {
         const auto issues = wall_issues("name: x\n" + nested(depth));
