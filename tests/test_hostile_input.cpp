@@ -524,6 +524,17 @@ TEST(HostileResults, NonNumericFiguresAreRefusedWithTheirColumn) {
     EXPECT_EQ(g.read_error(), g.path("grasps.csv") + ":6: start_s: 'soon' is not a finite number");
 }
 
+// Found by fuzz_results on the reader before these checks (90 s from the seed folder): an
+// integer column beyond int, cast from a double (undefined behaviour, UBSan's report).
+TEST(HostileResults, AnIntegerBeyondIntFoundByTheFuzzerIsRefused) {
+    const Folder f("int_overflow");
+    write(f.dir / "runs.csv",
+          "run_id,wall,wall_hash,robot,solver,climbed,plannable,planned_moves,status\n"
+          "r1,tiny,00000000000000aa,patent10,rti,true,true,366666666666666666666666666666666666666666666666666666666666666666666666666666,climbed\n");
+    EXPECT_EQ(f.read_error(), f.path("runs.csv") + ":2: planned_moves: '3666666666666666666666666666666666666666666666666666666666666"
+                                                   "66666666666666666' is not an integer");
+}
+
 TEST(HostileResults, ANanSolveTimeIsRefusedAndTheRankLoopEndsOnOne) {
     const Folder f("nan_time");
     f.append("solve_times/r2.csv", "2,nan\n");
