@@ -1,11 +1,12 @@
 // Loading YAML text from outside (wall, sweep and robot files) within bounds, before
 // yaml-cpp builds a node of it. Debian's yaml-cpp 0.7 has inputs it cannot be trusted
 // with: YAML::LoadAll never returns (allocating a null document per turn) when its
-// parser stops advancing on some malformed text (a plain scalar at column 0 inside a
-// block, e.g. `- a:\n    (x\n"y",\n`); nesting deeper than its own guard (about 500)
-// throws "bad file"; and aliases are shared nodes, so a small file of anchors and
-// aliases (the "billion laughs") is a tree of billions of nodes to anything that walks
-// it. load_yaml refuses all of these first, with the line they start on.
+// parser stops advancing on some malformed text (a line that starts with ',' — the file
+// ",\n" alone — or a quoted scalar at column 0 inside a block followed by ','); nesting
+// deeper than its own guard (about 500) throws "bad file"; and aliases are shared nodes,
+// so a small file of anchors and aliases (the "billion laughs") is a tree of billions of
+// nodes to anything that walks it. load_yaml refuses all of these first, with the line
+// they start on.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
