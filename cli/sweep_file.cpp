@@ -188,9 +188,11 @@ Sweep load_sweep(const std::string& path) {
     if (!ec && size > kMaxSweepFileBytes)
         throw SweepError(path + ": is " + std::to_string(size) + " bytes, more than the " +
                          climb::common::byte_size(kMaxSweepFileBytes) + " a sweep file may have");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_sweep(text.str(), path);
+    const std::string text = climb::common::read_at_most(in, kMaxSweepFileBytes);
+    if (text.size() > kMaxSweepFileBytes)  // not a regular file (a pipe, a device)
+        throw SweepError(path + ": is more than the " + climb::common::byte_size(kMaxSweepFileBytes) +
+                         " a sweep file may have");
+    return parse_sweep(text, path);
 }
 
 }  // namespace climb::cli

@@ -535,9 +535,12 @@ Wall load_wall(const std::string& path) {
                                                           climb::common::byte_size(kMaxWallFileBytes) +
                                                           " a wall file may have"}});
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_wall(text.str(), path);
+    const std::string text = climb::common::read_at_most(in, kMaxWallFileBytes);
+    if (text.size() > kMaxWallFileBytes) {  // not a regular file (a pipe, a device)
+        throw WallError({WallIssue{path, 0, "<file>", "is more than the " + climb::common::byte_size(kMaxWallFileBytes) +
+                                                          " a wall file may have"}});
+    }
+    return parse_wall(text, path);
 }
 
 std::string write_wall(const Wall& wall) {

@@ -122,6 +122,19 @@ private:
 
 }  // namespace
 
+std::string read_at_most(std::istream& in, std::size_t limit) {
+    std::string text;
+    char buffer[1 << 16];
+    while (text.size() <= limit) {
+        in.read(buffer, sizeof buffer);
+        const std::streamsize got = in.gcount();
+        if (got <= 0) break;
+        text.append(buffer, static_cast<std::size_t>(got));
+    }
+    if (text.size() > limit + 1) text.resize(limit + 1);
+    return text;
+}
+
 std::string byte_size(std::size_t bytes) {
     if (bytes >= (1u << 20) && bytes % (1u << 20) == 0) return std::to_string(bytes >> 20) + " MiB";
     if (bytes >= (1u << 10) && bytes % (1u << 10) == 0) return std::to_string(bytes >> 10) + " KiB";

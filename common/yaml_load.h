@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <istream>
 #include <stdexcept>
 #include <string>
 
@@ -53,6 +54,10 @@ struct TextPosition {
     unsigned char byte = 0;
 };
 TextPosition first_invalid_utf8(const std::string& text);
+
+// At most limit + 1 bytes of `in` (so a caller can tell "more than limit" without reading a
+// device or a pipe that never ends, like /dev/zero).
+std::string read_at_most(std::istream& in, std::size_t limit);
 
 // "8 MiB", "1 MiB", "512 KiB", "300 bytes"
 std::string byte_size(std::size_t bytes);

@@ -196,6 +196,13 @@ TEST(HostileYaml, AFileLargerThanTheLimitIsRefusedWhole) {
     } catch (const WallError& e) {
         EXPECT_NE(std::string(e.what()).find("huge.yaml: <file>: is 1073741824 bytes"), std::string::npos) << e.what();
     }
+    // A device that never ends is read no further than the limit.
+    try {
+        climb::walls::load_wall("/dev/zero");
+        ADD_FAILURE() << "/dev/zero was read as a wall";
+    } catch (const WallError& e) {
+        EXPECT_EQ(std::string(e.what()), "/dev/zero: <file>: is more than the 8 MiB a wall file may have");
+    }
     write(dir / "huge_sweep.yaml", "walls: x\n");
     fs::resize_file(dir / "huge_sweep.yaml", std::uintmax_t{1} << 30);
     EXPECT_THROW(climb::cli::load_sweep((dir / "huge_sweep.yaml").string()), climb::cli::SweepError);

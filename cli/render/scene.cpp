@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <set>
 
 #include "cli/csv.h"
@@ -106,12 +105,11 @@ std::vector<Bone> read_robot_bones(const std::string& robot_file) {
     try {
         std::ifstream in(robot_file, std::ios::binary);
         if (!in) throw SceneError(robot_file + ": cannot open");
-        std::ostringstream text;
-        text << in.rdbuf();
         climb::common::YamlLimits limits;
         limits.max_bytes = 1u << 20;
         limits.kind = "robot file";
-        doc = climb::common::load_yaml(text.str(), limits).first;  // bounded (common/yaml_load.h)
+        // Bounded (common/yaml_load.h), the reading too.
+        doc = climb::common::load_yaml(climb::common::read_at_most(in, limits.max_bytes), limits).first;
     } catch (const SceneError&) {
         throw;
     } catch (const std::exception& e) {

@@ -112,9 +112,9 @@ private:
             if (!ignored && size > kMaxRobotFileBytes)
                 fail(whole_file, "is " + std::to_string(size) + " bytes, more than the " +
                                      climb::common::byte_size(kMaxRobotFileBytes) + " a robot file may have");
-            std::ostringstream all;
-            all << in.rdbuf();
-            text = all.str();
+            text = climb::common::read_at_most(in, kMaxRobotFileBytes);
+            if (text.size() > kMaxRobotFileBytes)  // not a regular file (a pipe, a device)
+                fail(whole_file, "is more than the " + climb::common::byte_size(kMaxRobotFileBytes) + " a robot file may have");
         }
         climb::common::YamlDocuments docs;
         try {
