@@ -391,8 +391,13 @@ TEST(HostileParameters, ARunLengthBeyondTheLimitIsRefusedBeforeAnySolverRuns) {
 
 TEST(HostileParameters, AGoalBelowTheStartIsRefusedNotClimbedAtZeroSeconds) {
     climb::cli::RunSpec spec;
-    spec.wall = std::make_shared<const climb::walls::Wall>(climb::walls::load_wall(kSource + "/walls/grid.yaml"));
-    spec.wall_file = "grid.yaml";
+    // Four holds at the nominal tips (the planner's verdict, which every run takes first, is quick).
+    spec.wall = std::make_shared<const climb::walls::Wall>(climb::walls::parse_wall(
+        "name: four\nwidth: 1\nheight: 2\ngoal_height: 1.5\nholds:\n  - {id: 0, x: -0.16, y: 0.03, stability: 1}\n"
+        "  - {id: 1, x: 0.16, y: 0.03, stability: 1}\n  - {id: 2, x: -0.21, y: 1.76, stability: 1}\n"
+        "  - {id: 3, x: 0.21, y: 1.76, stability: 1}\n",
+        "four.yaml"));
+    spec.wall_file = "four.yaml";
     spec.robot = "patent10";
     spec.solver = "rti";
     spec.integrator = "discrete";
