@@ -50,6 +50,7 @@ add_library(climb_cli STATIC
   results.cpp
   progress.cpp
   sweep_runner.cpp
+  sweep_worker.cpp
   meta.cpp)
 add_dependencies(climb_cli climb_git_revision)
 target_include_directories(climb_cli PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -26,6 +27,8 @@
 #include "cli/start_check.h"
 #include "cli/sweep_file.h"
 #include "cli/sweep_runner.h"
+#include "cli/sweep_worker.h"
+#include "cli/csv.h"
 #include "cli/wall_file.h"
 #include "cli/walls_command.h"
 #include "climbmpc/model.h"
@@ -37,7 +40,7 @@ using namespace climb::cli;
 
 namespace {
 
-constexpr int kOk = 0, kBadInput = 2, kRunErrors = 3, kInterrupted = 130;
+constexpr int kOk = 0, kBadInput = 2, kRunErrors = 3, kWriteFailed = 4, kInterrupted = 130;
 
 std::atomic<bool> g_stop{false};
 
@@ -193,11 +196,44 @@ int run_command(const std::string& wall_file, const std::string& robot, const st
     } catch (const ResultsError& e) {
         std::fprintf(stderr, "climb run: %s\n", e.what());
         return kBadInput;
+    } catch (const std::exception& e) {  // ResultsWriteError: a full disk, an unwritable folder
+        std::fprintf(stderr, "climb run: %s\n", e.what());
+        return kWriteFailed;
     }
 }
 
+// --resume --images: the runs done before whose images a kill left unmade (the GIF is
+// written last); those without a trace are named, not rendered.
+void render_what_a_kill_left(const std::string& out, climb::render::RenderQueue& pictures) {
+    const std::string runs = out + "/runs.csv";
+    if (!fs::exists(runs)) return;
+    const CsvFile f = read_csv(runs);
+    if (f.rows.empty()) return;
+    const auto col = [&](const char* name) {
+        return std::find(f.rows[0].begin(), f.rows[0].end(), name) - f.rows[0].begin();
+    };
+    const std::size_t id_col = col("run_id"), status_col = col("status");
+    int queued = 0, no_trace = 0;
+    for (std::size_t i = 1; i < f.rows.size(); ++i) {
+        const CsvRow& row = f.rows[i];
+        if (row.size() <= std::max(id_col, status_col) || row[status_col] == "error") continue;
+        const std::string& id = row[id_col];
+        if (fs::exists(out + "/images/" + id + ".gif")) continue;
+        if (!fs::exists(out + "/trace/" + id + ".csv")) {
+            ++no_trace;
+            continue;
+        }
+        pictures.submit(id);
+        ++queued;
+    }
+    if (queued) std::fprintf(stderr, "climb sweep: rendering the images of %d run(s) done before but not drawn\n", queued);
+    if (no_trace)
+        std::fprintf(stderr, "climb sweep: %d run(s) done before have no trace (run without --images or --trace): no images\n",
+                     no_trace);
+}
+
 int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool resume, bool force, bool trace,
-                  bool images, bool strict) {
+                  bool images, bool strict, double run_timeout) {
     const bool bundled = sweep_path.empty();
     if (bundled) sweep_path = std::string(CLIMB_SOURCE_DIR) + "/sweeps/default.yaml";
     std::vector<RunSpec> runs;
@@ -216,6 +252,13 @@ int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool
         const std::string previous = resume && fs::exists(out + "/meta.json") ? read_text(out + "/meta.json") : "";
         ResultsFolder results(out, results_mode(resume, force));
         for (const std::string& n : results.notes()) std::fprintf(stderr, "climb sweep: %s\n", n.c_str());
+        if (resume) {
+            // What a killed session was writing when it died (each file is a temporary until renamed).
+            const std::vector<std::string> stale = results.remove_stale_temporaries();
+            if (!stale.empty())
+                std::fprintf(stderr, "climb sweep: removed %zu stale temporary file(s) a killed session left (%s%s)\n",
+                             stale.size(), stale.front().c_str(), stale.size() > 1 ? ", ..." : "");
+        }
         MetaInfo meta{"sweep", bundled ? "sweeps/default.yaml (bundled)" : sweep_path, sweep.text, utc_now(), "", jobs,
                       nullptr, previous};
         results.write_meta(meta_json(meta));
@@ -227,8 +270,12 @@ int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool
         // written when on_record sees it); failures are reported, rows stay.
         std::optional<climb::render::RenderQueue> pictures;
         if (images) pictures.emplace(out, climb::render::RenderOptions{}, 1);
-        const SweepSummary sum = run_sweep(runs, jobs, results, g_stop, [&](const RunRecord& rec) {
-            if (pictures && rec.status != "error") pictures->submit(rec.spec.run_id);
+        if (pictures && resume) render_what_a_kill_left(out, *pictures);
+        SweepOptions options;
+        options.jobs = jobs;
+        options.run_timeout = run_timeout;
+        const SweepSummary sum = run_sweep(runs, options, results, g_stop, [&](const RunRows& rows) {
+            if (pictures && rows.status != "error") pictures->submit(rows.run_id);
         });
         int render_failures = 0;
         if (pictures)
@@ -252,6 +299,9 @@ int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool
     } catch (const ResultsError& e) {
         std::fprintf(stderr, "climb sweep: %s\n", e.what());
         return kBadInput;
+    } catch (const ResultsWriteError& e) {
+        std::fprintf(stderr, "climb sweep: %s\n", e.what());
+        return kWriteFailed;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "climb sweep: %s\n", e.what());
         return kRunErrors;
@@ -295,6 +345,8 @@ std::string parameter_help() {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // A file over RLIMIT_FSIZE is a write error naming it (EFBIG), not a dead process.
+    std::signal(SIGXFSZ, SIG_IGN);
     CLI::App app{"climb: NMPC climbs of walls by multi-limbed robots (climbmpc " CLIMB_VERSION ")"};
     app.require_subcommand(1);
     app.set_version_flag("--version", version_text());
@@ -335,7 +387,23 @@ int main(int argc, char** argv) {
     sweep->add_flag("--images", sweep_images, "also render every run's images as it finishes (implies --trace)");
     bool sweep_strict = false;
     sweep->add_flag("--strict", sweep_strict, "refuse a sweep whose start poses leave a tip off its start hold (exit 2)");
-    sweep->callback([&] { exit_code = sweep_command(sweep_file, sweep_out, jobs, sweep_resume, sweep_force, sweep_trace, sweep_images, sweep_strict); });
+    double run_timeout = 0;
+    sweep->add_option("--run-timeout", run_timeout,
+                      "wall-clock seconds a run may take before it is killed (an error row); default: 100 x its time_limit")
+        ->check(CLI::NonNegativeNumber);
+    sweep->callback([&] {
+        exit_code = sweep_command(sweep_file, sweep_out, jobs, sweep_resume, sweep_force, sweep_trace, sweep_images,
+                                  sweep_strict, run_timeout);
+    });
+
+    // The sweep's worker processes (cli/sweep_worker.h): not for people, so not listed.
+    auto* worker = app.add_subcommand("sweep-worker", "");
+    worker->group("");
+    std::string worker_out;
+    long worker_parent = 0;
+    worker->add_option("--out", worker_out)->required();
+    worker->add_option("--parent", worker_parent)->required();
+    worker->callback([&] { exit_code = sweep_worker_main(worker_out, 3, 4, worker_parent); });
 
     app.add_subcommand("solvers", "the optimisers, with versions")->callback([&] { exit_code = solvers_command(); });
     app.add_subcommand("robots", "the generated robots")->callback([&] { exit_code = robots_command(); });
@@ -347,7 +415,7 @@ int main(int argc, char** argv) {
     add_plan_command(app, &exit_code);
     climb::render::add_render_command(app, &exit_code);
     climb::reports::add_report_commands(app, &exit_code);
-    app.footer("exit codes: 0 every run done (climbed or not), 2 bad input, 3 some runs errored, 130 interrupted;\n  compare: 0 no regression, 1 a regression, 2 bad input");
+    app.footer("exit codes: 0 every run done (climbed or not), 2 bad input, 3 some runs errored, 4 the results could not\n  be written (the path named; rows written before are kept), 130 interrupted;\n  compare: 0 no regression, 1 a regression, 2 bad input");
 
     try {
         app.parse(argc, argv);

@@ -137,4 +137,13 @@ PlanCell PlanCache::get(const RunSpec& spec) {
     return plan.get();
 }
 
+void PlanCache::put(const RunSpec& spec, const PlanCell& cell) {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto [it, inserted] = plans_.try_emplace({spec.wall_hash, spec.robot});
+    if (!inserted) return;
+    std::promise<PlanCell> ready;
+    ready.set_value(cell);
+    it->second = ready.get_future().share();
+}
+
 }  // namespace climb::cli

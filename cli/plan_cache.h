@@ -42,6 +42,8 @@ PlanCell cached_plan_cell(const RunSpec& spec);
 class PlanCache {
 public:
     PlanCell get(const RunSpec& spec);
+    // A verdict computed elsewhere (a sweep's other worker process), unless one is known.
+    void put(const RunSpec& spec, const PlanCell& cell);
 
 private:
     std::mutex mu_;

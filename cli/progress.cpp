@@ -71,25 +71,28 @@ Progress::Progress(int total, int jobs)
     }
 }
 
-void Progress::finished(const RunRecord& r, int climbed, int errors) {
+std::string progress_text(const RunRecord& r) {
+    std::string what;
+    if (r.status == "climbed") what = fmt::format("climbed in {:.1f} s", r.result.metrics.climb_time);
+    else if (r.status == "not_climbed") what = fmt::format("not climbed (best height {:.2f} m)", r.result.metrics.best_height);
+    else if (r.status == "lost_support")
+        what = fmt::format("lost support at {:.1f} s (best height {:.2f} m)", r.result.lost_support_time, r.result.metrics.best_height);
+    else if (r.status == "floor_violated")
+        what = fmt::format("floor violated at {:.1f} s (best height {:.2f} m)", r.result.floor_violation_time, r.result.metrics.best_height);
+    else what = "error: " + r.error;
+    return fmt::format("{}, solve median {:.3f} ms ({})", what, r.result.solve_time.median, format_duration(r.run_seconds));
+}
+
+void Progress::finished(const std::string& run_id, const std::string& text, int climbed, int errors) {
     ++count_;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     // Runs finish in parallel: the rate so far predicts the rest.
     const double eta = count_ ? elapsed / count_ * (total_ - count_) : NAN;
     if (tty_) {
-        const ProgressState s{count_, total_, climbed, errors, elapsed, eta, r.spec.run_id};
+        const ProgressState s{count_, total_, climbed, errors, elapsed, eta, run_id};
         std::fprintf(stderr, "\r\033[K%s", progress_line(s, terminal_columns()).c_str());
     } else {
-        std::string what;
-        if (r.status == "climbed") what = fmt::format("climbed in {:.1f} s", r.result.metrics.climb_time);
-        else if (r.status == "not_climbed") what = fmt::format("not climbed (best height {:.2f} m)", r.result.metrics.best_height);
-        else if (r.status == "lost_support")
-            what = fmt::format("lost support at {:.1f} s (best height {:.2f} m)", r.result.lost_support_time, r.result.metrics.best_height);
-        else if (r.status == "floor_violated")
-            what = fmt::format("floor violated at {:.1f} s (best height {:.2f} m)", r.result.floor_violation_time, r.result.metrics.best_height);
-        else what = "error: " + r.error;
-        std::fprintf(stderr, "[%d/%d] %s: %s, solve median %.3f ms (%s)\n", count_, total_, r.spec.run_id.c_str(),
-                     what.c_str(), r.result.solve_time.median, format_duration(r.run_seconds).c_str());
+        std::fprintf(stderr, "[%d/%d] %s: %s\n", count_, total_, run_id.c_str(), text.c_str());
     }
     std::fflush(stderr);
 }

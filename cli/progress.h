@@ -13,7 +13,8 @@ namespace climb::cli {
 class Progress {
 public:
     Progress(int total, int jobs);
-    void finished(const RunRecord& r, int climbed, int errors);
+    // `text`: progress_text of the run (the line printed when stderr is no terminal).
+    void finished(const std::string& run_id, const std::string& text, int climbed, int errors);
     void done();
 
 private:
@@ -21,6 +22,9 @@ private:
     bool tty_;
     std::chrono::steady_clock::time_point start_;
 };
+
+// What a finished run's line says: its outcome, solve median and run time.
+std::string progress_text(const RunRecord& r);
 
 // What the bar's line shows.
 struct ProgressState {

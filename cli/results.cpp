@@ -6,12 +6,14 @@
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 
 #include "cli/csv.h"
 #include "cli/wall_file.h"
@@ -46,15 +48,27 @@ void write_all(int fd, const std::string& text, const std::string& path) {
     while (done < text.size()) {
         const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
         if (n < 0 && errno == EINTR) continue;
-        if (n < 0) throw std::runtime_error(path + ": write failed: " + std::strerror(errno));
+        if (n < 0) throw ResultsWriteError(path + ": write failed: " + std::strerror(errno));
         done += static_cast<std::size_t>(n);
     }
 }
 
 int open_append(const std::string& path) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0) throw ResultsError(path + ": cannot open for writing: " + std::strerror(errno));
+    if (fd < 0) throw ResultsWriteError(path + ": cannot open for writing: " + std::strerror(errno));
     return fd;
+}
+
+// A folder made if missing; ResultsWriteError naming it otherwise.
+void make_folder(const std::string& path) {
+    std::error_code ec;
+    fs::create_directories(path, ec);
+    if (ec) throw ResultsWriteError(path + ": cannot create the folder: " + ec.message());
+}
+
+bool is_temporary_name(const std::string& name) {
+    const std::size_t n = name.size();
+    return (n > 4 && name.compare(n - 4, 4, ".tmp") == 0) || name.find(".tmp-") != std::string::npos;
 }
 
 std::string stamp() {
@@ -70,7 +84,9 @@ void cut_partial_line(const std::string& path, const CsvFile& f, std::vector<std
     std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const std::string side = path + ".partial-" + stamp();
     write_file_atomically(side, tail);
-    fs::resize_file(path, f.complete_bytes);
+    std::error_code ec;
+    fs::resize_file(path, f.complete_bytes, ec);
+    if (ec) throw ResultsWriteError(path + ": cannot cut its cut-short last line (kept in " + side + "): " + ec.message());
     notes.push_back(fmt::format("{}: its last line was cut short; moved to {}", path, side));
 }
 
@@ -149,22 +165,34 @@ std::vector<std::string> runs_row(const RunRecord& r) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out) throw std::runtime_error(tmp + ": cannot write");
+    static std::atomic<unsigned> counter{0};
+    const std::string tmp = fmt::format("{}.tmp-{}-{}", path, ::getpid(), counter++);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) throw ResultsWriteError(path + ": cannot write: " + std::strerror(errno));
+    try {
+        write_all(fd, text, path);
+    } catch (...) {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        throw;
     }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) throw std::runtime_error(path + ": cannot replace: " + ec.message());
+    if (::close(fd) != 0) {
+        const int e = errno;
+        ::unlink(tmp.c_str());
+        throw ResultsWriteError(path + ": write failed: " + std::strerror(e));
+    }
+    if (::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int e = errno;
+        ::unlink(tmp.c_str());
+        throw ResultsWriteError(path + ": cannot replace: " + std::strerror(e));
+    }
 }
 
 ResultsFolder::ResultsFolder(const std::string& dir, Mode mode) : dir_(dir) {
     std::error_code ec;
     fs::create_directories(dir_, ec);
-    if (ec || !fs::is_directory(dir_)) throw ResultsError(dir_ + ": cannot create the results folder: " + ec.message());
+    if (ec || !fs::is_directory(dir_))
+        throw ResultsWriteError(dir_ + ": cannot create the results folder: " + (ec ? ec.message() : "not a folder"));
     const std::string runs = dir_ + "/runs.csv", grasps = dir_ + "/grasps.csv";
     bool has_results = false;
     for (const std::string& f : kResultFiles) has_results |= fs::exists(dir_ + "/" + f);
@@ -213,7 +241,7 @@ ResultsFolder::ResultsFolder(const std::string& dir, Mode mode) : dir_(dir) {
             }
         }
     }
-    fs::create_directories(dir_ + "/solve_times");
+    make_folder(dir_ + "/solve_times");
     const bool runs_new = !fs::exists(runs) || fs::file_size(runs) == 0;
     const bool grasps_new = !fs::exists(grasps) || fs::file_size(grasps) == 0;
     runs_fd_ = open_append(runs);
@@ -227,14 +255,14 @@ ResultsFolder::~ResultsFolder() {
     if (grasps_fd_ >= 0) ::close(grasps_fd_);
 }
 
-void ResultsFolder::write(const RunRecord& r) {
+void write_run_files(const std::string& dir_, const RunRecord& r) {
     const std::string& id = r.spec.run_id;
     // The wall itself, by its content hash: the folder is enough to render and
     // report a run without the wall files it was made from.
     if (r.spec.wall && !r.spec.wall_hash.empty()) {
         const std::string path = dir_ + "/walls/" + r.spec.wall_hash + ".yaml";
         if (!fs::exists(path)) {
-            fs::create_directories(dir_ + "/walls");
+            make_folder(dir_ + "/walls");
             write_file_atomically(path, climb::walls::write_wall(*r.spec.wall));
         }
     }
@@ -243,6 +271,7 @@ void ResultsFolder::write(const RunRecord& r) {
         std::string text = "update,solve_ms\n";
         for (std::size_t i = 0; i < r.result.solve_seconds.size(); ++i)
             text += fmt::format("{},{}\n", i, r.result.solve_seconds[i] * 1e3);
+        make_folder(dir_ + "/solve_times");
         write_file_atomically(dir_ + "/solve_times/" + id + ".csv", text);
     }
     if (r.spec.trace && !r.result.trace.empty()) {
@@ -282,19 +311,67 @@ void ResultsFolder::write(const RunRecord& r) {
             }
             text += csv_line(c);
         }
-        fs::create_directories(dir_ + "/trace");
+        make_folder(dir_ + "/trace");
         write_file_atomically(dir_ + "/trace/" + id + ".csv", text);
     }
-    std::string grasps;
+}
+
+RunRows run_rows(const RunRecord& r) {
+    RunRows rows;
+    const std::string& id = r.spec.run_id;
+    rows.run_id = id;
+    rows.status = r.status;
+    rows.error = r.error;
     const auto& g = r.result.metrics.grasps;
     for (const auto& x : g)
-        grasps += csv_line({id, std::to_string(x.limb),
-                            x.limb >= 0 && x.limb < static_cast<int>(r.limb_names.size()) ? r.limb_names[x.limb] : "",
-                            std::to_string(x.hold), time_num(x.start), time_num(x.end)});
-    if (!grasps.empty()) write_all(grasps_fd_, grasps, dir_ + "/grasps.csv");
-    // Last: the row that says the run is done.
-    write_all(runs_fd_, csv_line(runs_row(r)), dir_ + "/runs.csv");
-    done_.insert(id);
+        rows.grasps_text += csv_line({id, std::to_string(x.limb),
+                                      x.limb >= 0 && x.limb < static_cast<int>(r.limb_names.size()) ? r.limb_names[x.limb] : "",
+                                      std::to_string(x.hold), time_num(x.start), time_num(x.end)});
+    rows.runs_line = csv_line(runs_row(r));
+    return rows;
+}
+
+void ResultsFolder::write(const RunRecord& r) {
+    write_run_files(dir_, r);
+    commit(run_rows(r));
+}
+
+void ResultsFolder::commit(const RunRows& rows) {
+    // Where both files end now: an I/O error cuts them back there (a full disk may
+    // take part of a line), so they keep only whole rows and a run's grasps only with its row.
+    const off_t runs_end = ::lseek(runs_fd_, 0, SEEK_END), grasps_end = ::lseek(grasps_fd_, 0, SEEK_END);
+    try {
+        if (!rows.grasps_text.empty()) write_all(grasps_fd_, rows.grasps_text, dir_ + "/grasps.csv");
+        // Last: the row that says the run is done.
+        write_all(runs_fd_, rows.runs_line, dir_ + "/runs.csv");
+    } catch (const ResultsWriteError& e) {
+        const bool cut = runs_end >= 0 && grasps_end >= 0 && ::ftruncate(runs_fd_, runs_end) == 0 &&
+                         ::ftruncate(grasps_fd_, grasps_end) == 0;
+        throw ResultsWriteError(std::string(e.what()) +
+                                (cut ? "; the rows before it are kept, whole (--resume runs the rest)"
+                                     : "; and the file could not be cut back: --resume moves its last line aside"));
+    }
+    done_.insert(rows.run_id);
+}
+
+std::vector<std::string> ResultsFolder::remove_stale_temporaries() {
+    std::vector<std::string> removed;
+    std::vector<std::string> folders = {dir_, dir_ + "/solve_times", dir_ + "/trace", dir_ + "/walls", dir_ + "/images"};
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir_ + "/images", ec))
+        if (e.is_directory(ec)) folders.push_back(e.path().string());
+    for (const std::string& folder : folders) {
+        std::error_code ec2;
+        for (const auto& e : fs::directory_iterator(folder, ec2)) {
+            const std::string name = e.path().filename().string();
+            if (!e.is_regular_file(ec2) || !is_temporary_name(name)) continue;
+            std::error_code ec3;
+            if (fs::remove(e.path(), ec3)) removed.push_back(e.path().string());
+            else if (ec3) throw ResultsWriteError(e.path().string() + ": cannot remove the stale temporary file: " + ec3.message());
+        }
+    }
+    std::sort(removed.begin(), removed.end());
+    return removed;
 }
 
 void ResultsFolder::write_meta(const std::string& json_text) { write_file_atomically(dir_ + "/meta.json", json_text); }

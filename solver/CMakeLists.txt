@@ -6,6 +6,7 @@ add_library(climb_solver STATIC
   integrator_cvodes.cpp
   plant.cpp
   registry.cpp
+  fault_optimizer.cpp
   cgmres_optimizer.cpp
   ipopt_optimizer.cpp
   boundary.cpp

@@ -3,6 +3,7 @@
 
 #include "climb_model_sizes.h"
 #include "solver/cgmres_optimizer.h"
+#include "solver/fault_optimizer.h"
 #include "solver/nlopt_optimizer.h"
 #include "solver/ipopt_optimizer.h"
 #include "solver/optimizer.h"
@@ -33,11 +34,15 @@ const char* to_string(WarmStart w) {
     return "?";
 }
 
-std::vector<std::string> optimizer_names() { return {"rti", "sqp", "nlopt", "ipopt", "cgmres"}; }
+std::vector<std::string> optimizer_names() {
+    std::vector<std::string> names = {"rti", "sqp", "nlopt", "ipopt", "cgmres"};
+    for (const std::string& n : fault_optimizer_names()) names.push_back(n);  // CLIMB_TEST_FAULTS=1 only
+    return names;
+}
 
 OptimizerOptions default_options(const std::string& name) {
     OptimizerOptions o;
-    if (name == "rti") {
+    if (name == "rti" || is_fault_optimizer(name)) {  // the test faults climb as rti before they fail
         // One iteration per update, up to 4 where the KKT residual stays high (escapes).
         o.sqp.min_iterations = 1;
         o.max_iterations = 4;
@@ -83,6 +88,7 @@ std::unique_ptr<Optimizer> make_optimizer(const std::string& name, const climb_m
     if (name == "nlopt") return make_nlopt_optimizer(model, stages, o);
     if (name == "ipopt") return std::make_unique<IpoptOptimizer>(model, stages, o);
     if (name == "cgmres") return make_cgmres(model, stages, o);
+    if (is_fault_optimizer(name)) return make_fault_optimizer(name, make_sqp(model, stages, o, "rti"));
     throw std::invalid_argument("unknown optimiser '" + name + "'");
 }
 
