@@ -123,6 +123,26 @@ const std::vector<std::string>& grasps_columns() {
     return c;
 }
 
+std::vector<std::string> plan_fields(const PlanCell& plan) {
+    std::string sequences;  // the same format as hold_sequences: the two read side by side
+    for (std::size_t k = 0; k < plan.sequences.size(); ++k) sequences += (k ? ";" : "") + join(plan.sequences[k], ' ');
+    return {plan.verdict == "climbable" ? "true" : plan.verdict == "unclimbable" ? "false" : "",
+            plan.moves >= 0 ? std::to_string(plan.moves) : "", sequences};
+}
+
+void set_plan_columns(RunRows& rows, const PlanCell& plan) {
+    static const std::size_t first = [] {
+        const std::vector<std::string> c = runs_columns();
+        return static_cast<std::size_t>(std::find(c.begin(), c.end(), "plannable") - c.begin());
+    }();
+    const CsvFile f = parse_csv(rows.runs_line, "runs.csv row of " + rows.run_id);
+    if (f.rows.size() != 1 || f.rows[0].size() < first + 3) throw std::runtime_error("runs.csv row of " + rows.run_id + ": not one row");
+    CsvRow row = f.rows[0];
+    const std::vector<std::string> fields = plan_fields(plan);
+    for (std::size_t k = 0; k < 3; ++k) row[first + k] = fields[k];
+    rows.runs_line = csv_line(row);
+}
+
 std::vector<std::string> runs_row(const RunRecord& r) {
     const RunSpec& s = r.spec;
     const auto& m = r.result.metrics;
@@ -138,8 +158,7 @@ std::vector<std::string> runs_row(const RunRecord& r) {
     std::string limbs, sequences;
     for (std::size_t k = 0; k < r.limb_names.size(); ++k) limbs += (k ? ";" : "") + r.limb_names[k];
     for (std::size_t k = 0; k < m.hold_sequence.size(); ++k) sequences += (k ? ";" : "") + join(m.hold_sequence[k], ' ');
-    std::string plan_sequences;  // the same format: the two read side by side
-    for (std::size_t k = 0; k < r.plan.sequences.size(); ++k) plan_sequences += (k ? ";" : "") + join(r.plan.sequences[k], ' ');
+    const std::vector<std::string> plan = plan_fields(r.plan);
     const bool ran = r.result.updates > 0;
     // A run that ended at its start (a start in the floor) has a plant depth but no plans.
     const bool started = ran || r.result.status == "floor_violated";
@@ -149,8 +168,7 @@ std::vector<std::string> runs_row(const RunRecord& r) {
     const std::vector<std::string> rest = {
         std::to_string(s.seed), std::to_string(s.repeat), m.climbed ? "true" : "false",
         m.climbed ? time_num(m.climb_time) : "", ran ? num(m.best_height) : "",
-        r.plan.verdict == "climbable" ? "true" : r.plan.verdict == "unclimbable" ? "false" : "",
-        r.plan.moves >= 0 ? std::to_string(r.plan.moves) : "", plan_sequences, ran ? std::to_string(m.grasps.size()) : "",
+        plan[0], plan[1], plan[2], ran ? std::to_string(m.grasps.size()) : "",
         limbs, sequences, ran ? std::to_string(m.support_min) : "", ran ? num(m.share_support_ge2) : "",
         ran ? num(m.share_support_ge3) : "", ran ? std::to_string(m.downward_regrasps) : "",
         ran ? std::to_string(m.max_limbs_in_flight) : "", time_num(r.result.lost_support_time), residuals,

@@ -42,6 +42,11 @@ struct RunRows {
     std::string grasps_text;  // its grasps.csv lines (none: "")
 };
 RunRows run_rows(const RunRecord& record);
+// The planner's columns (plannable, planned_moves, plan_sequences) of a row set to `plan`'s:
+// a sweep fills them in when another worker planned the wall while this run climbed.
+void set_plan_columns(RunRows& rows, const PlanCell& plan);
+// Those three columns' values.
+std::vector<std::string> plan_fields(const PlanCell& plan);
 
 // A run's own files, each written atomically (a temporary file renamed): solve_times/<id>.csv,
 // trace/<id>.csv (with a trace), walls/<wall_hash>.yaml (if not there yet). Thread- and

@@ -131,27 +131,6 @@ bool read_some(int fd, std::string& buf) {
     }
 }
 
-// A run that never handed back its rows: an error row of its own, with what is known
-// (its parameters, limbs, the planner's verdict if it came).
-RunRows error_rows(const RunSpec& spec, const std::string& message, const PlanCell* plan, double seconds) {
-    RunRecord rec;
-    rec.spec = spec;
-    rec.parameter_values.assign(parameters().size(), "");
-    try {
-        const climb::walls::Wall& w = *spec.wall;
-        rec.parameter_values =
-            parameter_values(make_run_options(spec.solver, w.goal_height, w.sigma ? &*w.sigma : nullptr, spec.parameters));
-    } catch (const std::exception&) {
-    }
-    if (const climb_model* m = climb_model_find(spec.robot.c_str()))
-        for (int k = 0; k < m->ntips; ++k) rec.limb_names.push_back(m->tip_names[k]);
-    if (plan) rec.plan = *plan;
-    rec.status = "error";
-    rec.error = message;
-    rec.run_seconds = seconds;
-    return run_rows(rec);
-}
-
 double time_limit_of(const RunSpec& spec) {
     try {
         const climb::walls::Wall& w = *spec.wall;
@@ -186,9 +165,14 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
     Workers workers(binary, results.dir());
     std::vector<std::optional<RunRows>> slots(n);
     std::vector<std::string> progress_texts(n);
+    // The planner's verdict per run: sent with it, or handed back by its worker, or
+    // (plan_later) another run's, filled into its row when it comes.
     std::vector<std::optional<PlanCell>> task_plans(n);
-    // The planner's verdicts the workers handed back, handed on to later runs.
-    std::map<std::pair<std::string, std::string>, PlanCell> plans;
+    std::vector<char> plan_later(n, 0);
+    using PlanKey = std::pair<std::string, std::string>;  // wall hash, robot
+    const auto key_of = [&](int i) { return PlanKey{todo[i]->wall_hash, todo[i]->robot}; };
+    std::map<PlanKey, PlanCell> plans;   // known
+    std::map<PlanKey, int> planning;     // being planned by that run's worker
     std::map<const climb::walls::Wall*, std::string> wall_yaml;
     int next = 0, committed = 0, busy = 0;
     std::optional<ResultsWriteError> write_error;
@@ -198,10 +182,18 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
     auto fail_task = [&](Worker& w, const std::string& message) {
         const int i = w.task;
         const double seconds = std::chrono::duration<double>(Clock::now() - w.started).count();
-        const PlanCell* plan = task_plans[i] ? &*task_plans[i] : nullptr;
-        slots[i] = error_rows(*todo[i], message, plan, seconds);
+        RunRecord rec = error_record(*todo[i], message, seconds);
+        if (task_plans[i]) rec.plan = *task_plans[i];
+        slots[i] = run_rows(rec);
         progress_texts[i] = "error: " + message;
         --busy;
+        // It was planning its wall: the runs waiting for that plan get none, the next run plans again.
+        const auto p = planning.find(key_of(i));
+        if (p != planning.end() && p->second == i) {
+            planning.erase(p);
+            for (int j = 0; j < n; ++j)
+                if (plan_later[j] && !task_plans[j] && key_of(j) == key_of(i)) task_plans[j] = PlanCell{};
+        }
     };
 
     auto dispatch = [&](Worker& w) {
@@ -209,10 +201,16 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
         auto it = wall_yaml.find(spec.wall.get());
         if (it == wall_yaml.end()) it = wall_yaml.emplace(spec.wall.get(), climb::walls::write_wall(*spec.wall)).first;
         nlohmann::json msg = {{"spec", spec_to_json(spec, it->second)}};
-        const auto known = plans.find({spec.wall_hash, spec.robot});
+        const PlanKey key = key_of(next);
+        const auto known = plans.find(key);
         if (known != plans.end()) {
             msg["plan"] = plan_to_json(known->second);
             task_plans[next] = known->second;
+        } else if (planning.count(key)) {
+            msg["plan_later"] = true;
+            plan_later[next] = 1;
+        } else {
+            planning[key] = next;
         }
         w.task = next++;
         ++busy;
@@ -257,8 +255,16 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
                 j = {{"protocol_error", std::string("a reply that is not JSON: ") + e.what()}};
             }
             if (j.contains("plan")) {
-                task_plans[i] = plan_from_json(j.at("plan"));
-                plans.emplace(std::make_pair(todo[i]->wall_hash, todo[i]->robot), *task_plans[i]);
+                const PlanCell cell = plan_from_json(j.at("plan"));
+                task_plans[i] = cell;
+                plans.emplace(key_of(i), cell);
+                planning.erase(key_of(i));
+                for (int k = 0; k < n; ++k)
+                    if (plan_later[k] && !task_plans[k] && key_of(k) == key_of(i)) task_plans[k] = cell;
+                // The wall-clock limit is the climb's: it starts again once the plan is made.
+                const auto limit = w.deadline - w.started;
+                w.started = Clock::now();
+                w.deadline = w.started + limit;
             } else if (j.contains("rows")) {
                 slots[i] = rows_from_json(j.at("rows"));
                 progress_texts[i] = j.value("progress", "");
@@ -290,10 +296,11 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
             if (!free) break;
             dispatch(*free);
         }
-        // Commit what is ready, in order.
-        while (committed < n && slots[committed]) {
+        // Commit what is ready, in order (a plan_later run once its wall's plan is in).
+        while (committed < n && slots[committed] && (!plan_later[committed] || task_plans[committed])) {
             RunRows rows = std::move(*slots[committed]);
             slots[committed].reset();
+            if (plan_later[committed]) set_plan_columns(rows, *task_plans[committed]);
             if (!write_error) {
                 try {
                     results.commit(rows);
@@ -312,7 +319,14 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
             ++committed;
         }
         if (write_error) break;                                    // the runs under way are killed below
-        if (busy == 0 && (stop.load() || next == n)) break;         // nothing under way, nothing to start
+        if (busy == 0 && (stop.load() || next == n)) {             // nothing under way, nothing to start
+            // Done runs still waiting for a plan that no run under way will make: none.
+            bool waiting = false;
+            for (int i = committed; i < next; ++i)
+                if (slots[i] && plan_later[i] && !task_plans[i]) task_plans[i] = PlanCell{}, waiting = true;
+            if (waiting) continue;
+            break;
+        }
         // Wait for a reply, a worker's end or the first deadline.
         std::vector<pollfd> fds;
         std::vector<std::pair<Worker*, bool>> who;  // the worker, and whether it is its stderr

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include "cli/progress.h"
 #include "cli/run_climb.h"
 #include "cli/wall_file.h"
+#include "climbmpc/model.h"
 
 namespace climb::cli {
 
@@ -83,6 +85,24 @@ RunRows rows_from_json(const nlohmann::json& j) {
     return r;
 }
 
+RunRecord error_record(const RunSpec& spec, const std::string& message, double seconds) {
+    RunRecord rec;
+    rec.spec = spec;
+    rec.parameter_values.assign(parameters().size(), "");
+    try {
+        const climb::walls::Wall& w = *spec.wall;
+        rec.parameter_values =
+            parameter_values(make_run_options(spec.solver, w.goal_height, w.sigma ? &*w.sigma : nullptr, spec.parameters));
+    } catch (const std::exception&) {
+    }
+    if (const climb_model* m = climb_model_find(spec.robot.c_str()))
+        for (int k = 0; k < m->ntips; ++k) rec.limb_names.push_back(m->tip_names[k]);
+    rec.status = "error";
+    rec.error = message;
+    rec.run_seconds = seconds;
+    return rec;
+}
+
 int sweep_worker_main(const std::string& dir, int in_fd, int out_fd, long parent_pid) {
     // Gone with the sweep, even after a SIGKILL of it: no orphan writes into a folder
     // that a --resume may be filling already.
@@ -101,18 +121,22 @@ int sweep_worker_main(const std::string& dir, int in_fd, int out_fd, long parent
         try {
             const nlohmann::json msg = nlohmann::json::parse(line);
             const RunSpec spec = spec_from_json(msg.at("spec"));
+            const bool plan_later = msg.value("plan_later", false);
+            // plan_later: another worker plans this wall; the sweep fills the columns in.
+            PlanCache none;
+            if (plan_later) none.put(spec, PlanCell{});
             if (msg.contains("plan")) plans.put(spec, plan_from_json(msg.at("plan")));
             // The verdict first: if the climb dies, its error row still has it.
-            if (!send(out_fd, json_line({{"plan", plan_to_json(plans.get(spec))}}))) break;
+            if (!plan_later && !msg.contains("plan") && !send(out_fd, json_line({{"plan", plan_to_json(plans.get(spec))}})))
+                break;
+            const auto begin = std::chrono::steady_clock::now();
             RunRecord rec;
             try {
-                rec = run_climb(spec, &plans);
+                rec = run_climb(spec, plan_later ? &none : &plans);
             } catch (...) {  // run_climb catches every std::exception; this is anything else
-                rec = RunRecord{};
-                rec.spec = spec;
-                rec.parameter_values.assign(parameters().size(), "");
-                rec.status = "error";
-                rec.error = "the run threw something that is not a std::exception";
+                rec = error_record(spec, "the run threw something that is not a std::exception",
+                                   std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
+                if (!plan_later) rec.plan = plans.get(spec);
             }
             try {
                 write_run_files(dir, rec);

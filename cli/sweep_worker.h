@@ -7,6 +7,12 @@
 // atomically) and hands back its runs.csv and grasps.csv lines; the sweep appends them
 // in sweep order. A worker that dies (a signal, an abort, an exit) or overruns its
 // wall-clock limit is an error row of that run, and a new worker takes the next run.
+//
+// The planner's verdict (runs.csv's plannable, planned_moves, plan_sequences) is
+// computed once per wall and robot in a sweep: the first run of a pair plans it (and
+// sends it before it climbs); a run of the same pair started while that plan is under
+// way climbs without it ("plan_later") and the sweep fills its plan columns in when
+// the plan comes; later runs get the plan with their spec.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -18,6 +24,10 @@
 #include "cli/run_spec.h"
 
 namespace climb::cli {
+
+// The record of a run that ended in `message` before it could say more: its
+// parameters and limbs (when they can be made), status "error".
+RunRecord error_record(const RunSpec& spec, const std::string& message, double seconds = 0);
 
 // The hidden command: runs from `in_fd`, replies on `out_fd`, until `in_fd` ends.
 // `parent_pid`: the sweep; the worker dies with it (PR_SET_PDEATHSIG) and ignores
