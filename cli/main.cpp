@@ -300,7 +300,8 @@ int sweep_command(std::string sweep_path, const std::string& out, int jobs, bool
         std::fprintf(stderr, "climb sweep: %s\n", e.what());
         return kBadInput;
     } catch (const ResultsWriteError& e) {
-        std::fprintf(stderr, "climb sweep: %s\n", e.what());
+        std::fprintf(stderr, "climb sweep: %s\nclimb sweep: the rows written before are kept, whole; once the folder can be "
+                             "written, --resume runs the rest\n", e.what());
         return kWriteFailed;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "climb sweep: %s\n", e.what());

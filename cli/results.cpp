@@ -366,8 +366,7 @@ void ResultsFolder::commit(const RunRows& rows) {
         const bool cut = runs_end >= 0 && grasps_end >= 0 && ::ftruncate(runs_fd_, runs_end) == 0 &&
                          ::ftruncate(grasps_fd_, grasps_end) == 0;
         throw ResultsWriteError(std::string(e.what()) +
-                                (cut ? "; the rows before it are kept, whole (--resume runs the rest)"
-                                     : "; and the file could not be cut back: --resume moves its last line aside"));
+                                (cut ? "" : "; the file could not be cut back either: --resume moves its last line aside"));
     }
     done_.insert(rows.run_id);
 }

@@ -165,6 +165,7 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
     Workers workers(binary, results.dir());
     std::vector<std::optional<RunRows>> slots(n);
     std::vector<std::string> progress_texts(n);
+    std::vector<std::optional<std::string>> slot_write_errors(n);  // the run's files could not be written
     // The planner's verdict per run: sent with it, or handed back by its worker, or
     // (plan_later) another run's, filled into its row when it comes.
     std::vector<std::optional<PlanCell>> task_plans(n);
@@ -185,6 +186,12 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
         RunRecord rec = error_record(*todo[i], message, seconds);
         if (task_plans[i]) rec.plan = *task_plans[i];
         slots[i] = run_rows(rec);
+        try {  // its solve_times (none) and wall copy, as for any errored run
+            write_run_files(results.dir(), rec);
+        } catch (const ResultsWriteError& e) {
+            slot_write_errors[i] = e.what();
+            stop.store(true);
+        }
         progress_texts[i] = "error: " + message;
         --busy;
         // It was planning its wall: the runs waiting for that plan get none, the next run plans again.
@@ -271,7 +278,11 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
                 w.task = -1;
                 --busy;
             } else if (j.contains("write_error")) {
-                if (!write_error) write_error.emplace(j.at("write_error").get<std::string>());
+                // Its files could not be written: the runs before it are still committed,
+                // then the sweep stops there.
+                slot_write_errors[i] = j.at("write_error").get<std::string>();
+                slots[i] = RunRows{};
+                task_plans[i] = PlanCell{};
                 stop.store(true);
                 w.task = -1;
                 --busy;
@@ -300,6 +311,8 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
         while (committed < n && slots[committed] && (!plan_later[committed] || task_plans[committed])) {
             RunRows rows = std::move(*slots[committed]);
             slots[committed].reset();
+            if (slot_write_errors[committed] && !write_error) write_error.emplace(*slot_write_errors[committed]);
+            if (write_error) break;
             if (plan_later[committed]) set_plan_columns(rows, *task_plans[committed]);
             if (!write_error) {
                 try {

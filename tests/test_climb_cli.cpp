@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -75,6 +76,37 @@ Result run_climb_binary(const std::string& args, const std::string& dir) {
     const std::string out = dir + "/.stdout", err = dir + "/.stderr";
     const std::string cmd = quote(kClimb) + " " + args + " >" + quote(out) + " 2>" + quote(err) + " </dev/null";
     const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+// With CLIMB_TEST_FAULTS=1: the test-only solvers that abort, fault, hang or throw.
+Result run_climb_with_faults(const std::string& args, const std::string& dir) {
+    const std::string out = dir + "/.stdout", err = dir + "/.stderr";
+    const std::string cmd = "CLIMB_TEST_FAULTS=1 " + quote(kClimb) + " " + args + " >" + quote(out) + " 2>" + quote(err) + " </dev/null";
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+// `climb ARGS` with no file allowed to grow past `max_bytes` (RLIMIT_FSIZE): a write
+// beyond it fails with EFBIG, as on a full disk.
+Result run_climb_with_file_limit(const std::vector<std::string>& args, const std::string& dir, rlim_t max_bytes) {
+    const std::string out = dir + "/.stdout", err = dir + "/.stderr";
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        const rlimit lim{max_bytes, max_bytes};
+        ::setrlimit(RLIMIT_FSIZE, &lim);
+        const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        ::dup2(o, 1), ::dup2(e, 2);
+        std::vector<std::string> a = {kClimb};
+        a.insert(a.end(), args.begin(), args.end());
+        std::vector<char*> argv;
+        for (auto& x : a) argv.push_back(x.data());
+        argv.push_back(nullptr);
+        ::execv(kClimb.c_str(), argv.data());
+        ::_exit(127);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
@@ -278,10 +310,27 @@ TEST(ClimbCli, SameSweepGivesTheSameCsvWithOneOrTwoJobs) {
     EXPECT_EQ(slurp(dir + "/j1/grasps.csv"), slurp(dir + "/j2/grasps.csv"));
 }
 
-TEST(ClimbCli, ResumeAfterAKilledSweepLeavesNoDuplicateOrPartialRow) {
+// The sweep runs its climbs in worker processes (climb sweep-worker) that die with it.
+int workers_writing_into(const std::string& out) {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator("/proc")) {
+        const std::string cmd = slurp((e.path() / "cmdline").string());
+        if (cmd.find("sweep-worker") != std::string::npos && cmd.find(out) != std::string::npos) ++n;
+    }
+    return n;
+}
+
+// A sweep killed (SIGKILL: no clean-up) and resumed gives the rows of an uninterrupted
+// one: no duplicate, no partial row, no grasps of a run without its row, no worker left
+// behind. And a cut-short last line (the machine died mid-write) is moved aside on
+// --resume and its run runs again.
+TEST(ClimbCli, ResumeAfterAKilledSweepGivesTheRowsOfAnUninterruptedOne) {
     const std::string dir = scratch("resume");
-    const std::string sweep = write_sweep(dir), out = dir + "/out";
-    // Start it, kill it (SIGKILL: no clean-up) once two rows are in.
+    const std::string sweep = write_sweep(dir), out = dir + "/out", whole = dir + "/whole";
+    const Result uninterrupted = run_climb_binary("sweep " + quote(sweep) + " -j 2 --out " + quote(whole), dir);
+    ASSERT_EQ(uninterrupted.code, 0) << uninterrupted.err;
+
+    // Start it, kill it once two rows are in.
     const std::string runs = out + "/runs.csv";
     std::vector<std::string> argv_s = {kClimb, "sweep", sweep, "-j", "1", "--out", out};
     std::vector<char*> argv;
@@ -301,12 +350,16 @@ TEST(ClimbCli, ResumeAfterAKilledSweepLeavesNoDuplicateOrPartialRow) {
         if (lines >= 3) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
+    EXPECT_EQ(workers_writing_into(out), 1) << "-j 1: one worker process";
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
     ASSERT_GE(lines, 3u) << "two runs finished before the kill";
     const std::size_t before = rows_of(runs).size();
     ASSERT_LT(before, 6u) << "killed before the end";
+    int left = 1;
+    for (int i = 0; i < 100 && (left = workers_writing_into(out)) > 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    EXPECT_EQ(left, 0) << "the worker died with the sweep";
 
     // A second sweep into it refuses without --resume.
     const Result refused = run_climb_binary("sweep " + quote(sweep) + " --out " + quote(out), dir);
@@ -325,28 +378,178 @@ TEST(ClimbCli, ResumeAfterAKilledSweepLeavesNoDuplicateOrPartialRow) {
         EXPECT_EQ(std::to_string(grasps_per_run[r.at("run_id")]), r.at("n_grasps")) << r.at("run_id");
     }
     EXPECT_EQ(grasps_per_run.size(), rows.size()) << "no grasps of a run without its row";
+    EXPECT_EQ(untimed(runs), untimed(whole + "/runs.csv")) << "the rows of the uninterrupted sweep, in its order";
+    EXPECT_EQ(slurp(out + "/grasps.csv"), slurp(whole + "/grasps.csv"));
     // The resumed folder's meta.json keeps the killed session's.
     const nlohmann::json meta = nlohmann::json::parse(slurp(out + "/meta.json"));
     EXPECT_TRUE(meta.contains("earlier_sessions"));
-}
 
-TEST(ClimbCli, ResumeMovesACutShortLineAsideAndRunsThatRunAgain) {
-    const std::string dir = scratch("partial");
-    const std::string sweep = write_sweep(dir), out = dir + "/out";
-    ASSERT_EQ(run_climb_binary("sweep " + quote(sweep) + " --out " + quote(out), dir).code, 0);
-    const std::string runs = out + "/runs.csv";
-    std::string text = slurp(runs);
-    // Cut the last row in half, as a crash in the middle of a write would.
+    // Cut the uninterrupted sweep's last row in half, as a crash in the middle of a write would.
+    const std::string whole_runs = whole + "/runs.csv";
+    std::string text = slurp(whole_runs);
     const std::size_t last = text.rfind('\n', text.size() - 2);
     text.resize(last + 1 + (text.size() - last - 1) / 2);
-    std::ofstream(runs, std::ios::binary | std::ios::trunc) << text;
-    const Result r = run_climb_binary("sweep " + quote(sweep) + " --resume --out " + quote(out), dir);
+    std::ofstream(whole_runs, std::ios::binary | std::ios::trunc) << text;
+    const Result r = run_climb_binary("sweep " + quote(sweep) + " --resume --out " + quote(whole), dir);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("cut short"), std::string::npos) << r.err;
-    EXPECT_EQ(rows_of(runs).size(), 6u);
+    EXPECT_EQ(untimed(whole_runs), untimed(runs)) << "its run ran again";
     bool side_file = false;
-    for (const auto& e : fs::directory_iterator(out)) side_file |= e.path().filename().string().rfind("runs.csv.partial-", 0) == 0;
+    for (const auto& e : fs::directory_iterator(whole)) side_file |= e.path().filename().string().rfind("runs.csv.partial-", 0) == 0;
     EXPECT_TRUE(side_file) << "the cut line is kept, not thrown away";
+}
+
+// A run whose process aborts (an assertion in a library), faults, hangs or throws
+// something that is no std::exception is an error row with its signal or limit, in
+// its place; the sweep finishes the other runs (exit 3). The fault solvers exist only
+// with CLIMB_TEST_FAULTS=1.
+TEST(ClimbCli, ACrashingRunIsAnErrorRowAndTheSweepFinishes) {
+    const std::string dir = scratch("faults");
+    const std::string sweep = dir + "/sweep.yaml";
+    std::ofstream(sweep) << "walls: [" << wall("ladder") << "]\n"
+                         << "solvers: [fault_abort, rti, fault_segv, fault_hang, fault_throw]\n"
+                         << "parameters: {dt_ctrl: 0.05, time_limit: 5}\n";
+    const Result hidden = run_climb_binary("sweep " + quote(sweep) + " --out " + quote(dir + "/refused"), dir);
+    EXPECT_EQ(hidden.code, 2) << "no fault solver without CLIMB_TEST_FAULTS=1";
+    EXPECT_NE(hidden.err.find("unknown solver 'fault_abort'"), std::string::npos) << hidden.err;
+
+    const std::string out = dir + "/out";
+    const Result r = run_climb_with_faults("sweep " + quote(sweep) + " -j 2 --run-timeout 3 --out " + quote(out), dir);
+    EXPECT_EQ(r.code, 3) << r.err;
+    const auto rows = rows_of(out + "/runs.csv");
+    ASSERT_EQ(rows.size(), 5u) << r.err;
+    const std::vector<std::string> order = {"fault_abort", "rti", "fault_segv", "fault_hang", "fault_throw"};
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const auto& row = rows[i];
+        EXPECT_EQ(row.at("solver"), order[i]) << "sweep order";
+        // Every row has what is known before the run: its parameters and the planner's verdict.
+        EXPECT_EQ(row.at("dt_ctrl"), "0.05") << row.at("run_id");
+        EXPECT_EQ(row.at("plannable"), rows[1].at("plannable")) << row.at("run_id");
+        EXPECT_TRUE(fs::exists(out + "/solve_times/" + row.at("run_id") + ".csv")) << row.at("run_id");
+        if (row.at("solver") == "rti") {
+            EXPECT_EQ(row.at("status"), "not_climbed") << row.at("error");
+            continue;
+        }
+        EXPECT_EQ(row.at("status"), "error") << row.at("solver");
+        EXPECT_EQ(row.at("climbed"), "false");
+    }
+    EXPECT_NE(rows[0].at("error").find("killed by signal SIGABRT"), std::string::npos) << rows[0].at("error");
+    // Under AddressSanitizer its own SEGV handler ends the process (exit 1) instead of the signal.
+    const std::string& segv = rows[2].at("error");
+    EXPECT_TRUE(segv.find("SIGSEGV") != std::string::npos || segv.find("exited with status") != std::string::npos) << segv;
+    EXPECT_NE(rows[3].at("error").find("wall-clock limit of 3 s"), std::string::npos) << rows[3].at("error");
+    EXPECT_NE(rows[4].at("error").find("not a std::exception"), std::string::npos) << rows[4].at("error");
+    EXPECT_NE(r.out.find("5 runs: 0 climbed, 1 not climbed, 4 errors"), std::string::npos) << r.out;
+}
+
+// A full disk (here: no file may grow past 4 kB, RLIMIT_FSIZE, so write() fails with
+// EFBIG) is exit 4 with the path and the reason; the rows before it are kept, whole,
+// and --resume, with room again, gives the rows of a sweep that never failed.
+TEST(ClimbCli, AFullDiskNamesThePathAndLosesNothing) {
+    const std::string dir = scratch("full_disk");
+    const std::string sweep = dir + "/sweep.yaml";
+    // The third wall's copy (random60, 6 kB) is the first file over the limit.
+    std::ofstream(sweep) << "walls: [" << wall("grid") << ", " << wall("ladder") << ", " << wall("random60") << "]\n"
+                         << "parameters: {dt_ctrl: 0.05, time_limit: 5}\n";
+    const std::string whole = dir + "/whole", out = dir + "/out";
+    ASSERT_EQ(run_climb_binary("sweep " + quote(sweep) + " --out " + quote(whole), dir).code, 0);
+    const Result full = run_climb_with_file_limit({"sweep", sweep, "-j", "2", "--out", out}, dir, 4096);
+    EXPECT_EQ(full.code, 4) << full.err;
+    EXPECT_NE(full.err.find(out + "/walls/"), std::string::npos) << full.err;
+    EXPECT_NE(full.err.find("File too large"), std::string::npos) << full.err;
+    const auto kept = rows_of(out + "/runs.csv");
+    EXPECT_EQ(kept.size(), 2u) << "the runs before the failure";
+    const Result resumed = run_climb_binary("sweep " + quote(sweep) + " --resume --out " + quote(out), dir);
+    ASSERT_EQ(resumed.code, 0) << resumed.err;
+    EXPECT_EQ(untimed(out + "/runs.csv"), untimed(whole + "/runs.csv"));
+    EXPECT_EQ(slurp(out + "/grasps.csv"), slurp(whole + "/grasps.csv"));
+}
+
+// A row that does not fit (the disk fills in the middle of it) is cut back off: the
+// files keep their whole rows, the error names the file, and the next row still goes in.
+TEST(ClimbCli, AWriteThatFailsMidRowLeavesNoHalfRow) {
+    const std::string dir = scratch("half_row");
+    climb::cli::ResultsFolder results(dir + "/out", climb::cli::ResultsFolder::Mode::New);
+    const std::string runs = dir + "/out/runs.csv", grasps = dir + "/out/grasps.csv";
+    const auto runs_size = fs::file_size(runs), grasps_size = fs::file_size(grasps);
+    climb::cli::RunRows row;
+    row.run_id = "big";
+    row.grasps_text = "big,0,right_hand,1,0,1\n";
+    row.runs_line = std::string(runs_size + 4000, 'x') + "\n";
+    ::signal(SIGXFSZ, SIG_IGN);
+    rlimit old{};
+    ::getrlimit(RLIMIT_FSIZE, &old);
+    const rlimit lim{runs_size + 2000, old.rlim_max};
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &lim), 0);
+    std::string message;
+    try {
+        results.commit(row);
+    } catch (const climb::cli::ResultsWriteError& e) {
+        message = e.what();
+    }
+    ::setrlimit(RLIMIT_FSIZE, &old);
+    EXPECT_NE(message.find(runs + ": write failed: File too large"), std::string::npos) << message;
+    EXPECT_EQ(fs::file_size(runs), runs_size) << "the part written is cut off";
+    EXPECT_EQ(fs::file_size(grasps), grasps_size) << "and the run's grasps with it";
+    EXPECT_EQ(results.done().count("big"), 0u);
+    row.runs_line = "small\n";
+    results.commit(row);
+    EXPECT_EQ(slurp(runs).substr(runs_size), "small\n");
+}
+
+// A folder that cannot be made or written is exit 4 naming the path, for run and sweep
+// (it was an uncaught exception, exit 134, for run).
+TEST(ClimbCli, AnUnwritableFolderIsAnErrorThatNamesThePath) {
+    const std::string dir = scratch("unwritable");
+    std::ofstream(dir + "/file") << "not a folder\n";
+    const std::string bad = dir + "/file/out";
+    const Result run = run_climb_binary("run --wall " + quote(wall("ladder")) + " --set time_limit=1 --out " + quote(bad), dir);
+    EXPECT_EQ(run.code, 4) << run.err;
+    EXPECT_NE(run.err.find(bad), std::string::npos) << run.err;
+    const std::string sweep = dir + "/sweep.yaml";
+    std::ofstream(sweep) << "walls: [" << wall("grid") << "]\nparameters: {dt_ctrl: 0.05, time_limit: 2}\n";
+    const Result sw = run_climb_binary("sweep " + quote(sweep) + " --out " + quote(bad), dir);
+    EXPECT_EQ(sw.code, 4) << sw.err;
+    EXPECT_NE(sw.err.find(bad), std::string::npos) << sw.err;
+    // Mid-sweep: trace/ cannot be made (a file is in its way); the rows before stay.
+    const std::string out = dir + "/out";
+    ASSERT_EQ(run_climb_binary("run --wall " + quote(wall("ladder")) + " --set dt_ctrl=0.05 --set time_limit=2 --out " + quote(out), dir).code, 0);
+    const std::string before = slurp(out + "/runs.csv");
+    std::ofstream(out + "/trace") << "in the way\n";
+    const Result traced = run_climb_binary("sweep " + quote(sweep) + " --trace --resume --out " + quote(out), dir);
+    EXPECT_EQ(traced.code, 4) << traced.err;
+    EXPECT_NE(traced.err.find(out + "/trace"), std::string::npos) << traced.err;
+    EXPECT_EQ(slurp(out + "/runs.csv"), before) << "nothing written before is lost, no row added";
+}
+
+// --resume --images after a kill: the runs done whose images were not finished (no
+// GIF, which is written last) are rendered, and the temporary files the killed
+// session left are removed and said so.
+TEST(ClimbCli, ResumeImagesRendersWhatAKillLeftAndClearsTemporaries) {
+    const std::string dir = scratch("resume_images");
+    const std::string sweep = dir + "/sweep.yaml";
+    std::ofstream(sweep) << "walls: [" << wall("ladder") << "]\nparameters: {dt_ctrl: 0.05, time_limit: 3}\n";
+    const std::string out = dir + "/out";
+    ASSERT_EQ(run_climb_binary("sweep " + quote(sweep) + " --trace --out " + quote(out), dir).code, 0);
+    const std::string id = rows_of(out + "/runs.csv").at(0).at("run_id");
+    // What a kill in the middle of rendering and of writing leaves.
+    fs::create_directories(out + "/images/" + id);
+    const std::vector<std::string> stale = {out + "/images/" + id + ".gif.tmp", out + "/images/" + id + "/frame_0001.png.tmp",
+                                            out + "/trace/" + id + ".csv.tmp-99999-0", out + "/meta.json.tmp-99999-3"};
+    for (const std::string& f : stale) std::ofstream(f) << "half";
+    std::ofstream(out + "/images/" + id + ".png") << "a stale overview";
+    const Result r = run_climb_binary("sweep " + quote(sweep) + " --resume --images --out " + quote(out), dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("removed 4 stale temporary file(s)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("rendering the images of 1 run(s)"), std::string::npos) << r.err;
+    for (const std::string& f : stale) EXPECT_FALSE(fs::exists(f)) << f;
+    EXPECT_TRUE(fs::exists(out + "/images/" + id + ".gif"));
+    EXPECT_EQ(slurp(out + "/images/" + id + ".png").substr(1, 3), "PNG") << "the stale overview drawn again";
+    EXPECT_TRUE(fs::exists(out + "/images/" + id + "/frame_0000.png"));
+    // Once drawn, a resume leaves them be.
+    const Result again = run_climb_binary("sweep " + quote(sweep) + " --resume --images --out " + quote(out), dir);
+    ASSERT_EQ(again.code, 0) << again.err;
+    EXPECT_EQ(again.err.find("rendering the images"), std::string::npos) << again.err;
 }
 
 TEST(ClimbCli, ForceMovesEarlierResultsAside) {
