@@ -247,7 +247,7 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
         std::fflush(stderr);
     };
 
-    // The worker's replies; true when its task is done.
+    // The worker's replies: its plan, then its rows (or why there are none).
     auto take_replies = [&](Worker& w) {
         std::size_t pos;
         while ((pos = w.from_buf.find('\n')) != std::string::npos) {
@@ -348,8 +348,10 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
             if (w.dead) continue;
             fds.push_back({w.from, POLLIN, 0});
             who.push_back({&w, false});
-            fds.push_back({w.err, POLLIN, 0});
-            who.push_back({&w, true});
+            if (w.err >= 0) {
+                fds.push_back({w.err, POLLIN, 0});
+                who.push_back({&w, true});
+            }
             if (w.task >= 0) first_deadline = std::min(first_deadline, w.deadline);
         }
         int wait_ms = 1000;  // at least once a second: Ctrl-C
@@ -363,7 +365,13 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
             Worker& w = *who[k].first;
             if (w.dead || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
             if (who[k].second) {
-                if (read_some(w.err, w.err_buf)) forward_stderr(w, false);
+                if (read_some(w.err, w.err_buf)) {
+                    forward_stderr(w, false);
+                } else {  // it closed its stderr: its replies' end tells the rest
+                    forward_stderr(w, true);
+                    ::close(w.err);
+                    w.err = -1;
+                }
                 continue;
             }
             if (read_some(w.from, w.from_buf)) {
@@ -371,7 +379,7 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
                 continue;
             }
             // Its replies ended: the worker is gone. Its stderr first (its last words).
-            while (read_some(w.err, w.err_buf)) {
+            while (w.err >= 0 && read_some(w.err, w.err_buf)) {
             }
             forward_stderr(w, true);
             const int task = w.task;
@@ -408,7 +416,7 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
         if (w.dead) continue;
         ::close(w.to);
         w.to = -1;
-        while (read_some(w.err, w.err_buf)) {
+        while (w.err >= 0 && read_some(w.err, w.err_buf)) {
         }
         forward_stderr(w, true);
         Workers::kill_and_reap(w, false);
