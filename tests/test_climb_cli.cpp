@@ -434,9 +434,14 @@ TEST(ClimbCli, ACrashingRunIsAnErrorRowAndTheSweepFinishes) {
         EXPECT_EQ(row.at("climbed"), "false");
     }
     EXPECT_NE(rows[0].at("error").find("killed by signal SIGABRT"), std::string::npos) << rows[0].at("error");
-    // Under AddressSanitizer its own SEGV handler ends the process (exit 1) instead of the signal.
     const std::string& segv = rows[2].at("error");
-    EXPECT_TRUE(segv.find("SIGSEGV") != std::string::npos || segv.find("exited with status") != std::string::npos) << segv;
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer's own SEGV handler ends the process instead (exit 1, or SIGABRT with
+    // abort_on_error=1, as scripts/test.sh sets): the process died all the same.
+    EXPECT_NE(segv.find("the run's process"), std::string::npos) << segv;
+#else
+    EXPECT_NE(segv.find("killed by signal SIGSEGV"), std::string::npos) << segv;
+#endif
     EXPECT_NE(rows[3].at("error").find("wall-clock limit of 3 s"), std::string::npos) << rows[3].at("error");
     EXPECT_NE(rows[4].at("error").find("not a std::exception"), std::string::npos) << rows[4].at("error");
     EXPECT_NE(r.out.find("5 runs: 0 climbed, 1 not climbed, 4 errors"), std::string::npos) << r.out;
