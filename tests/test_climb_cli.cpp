@@ -407,18 +407,18 @@ TEST(ClimbCli, ACrashingRunIsAnErrorRowAndTheSweepFinishes) {
     const std::string dir = scratch("faults");
     const std::string sweep = dir + "/sweep.yaml";
     std::ofstream(sweep) << "walls: [" << wall("ladder") << "]\n"
-                         << "solvers: [fault_abort, rti, fault_segv, fault_hang, fault_throw]\n"
+                         << "solvers: [fault_abort, rti, fault_segv, fault_throw]\n"
                          << "parameters: {dt_ctrl: 0.05, time_limit: 5}\n";
     const Result hidden = run_climb_binary("sweep " + quote(sweep) + " --out " + quote(dir + "/refused"), dir);
     EXPECT_EQ(hidden.code, 2) << "no fault solver without CLIMB_TEST_FAULTS=1";
     EXPECT_NE(hidden.err.find("unknown solver 'fault_abort'"), std::string::npos) << hidden.err;
 
     const std::string out = dir + "/out";
-    const Result r = run_climb_with_faults("sweep " + quote(sweep) + " -j 2 --run-timeout 3 --out " + quote(out), dir);
+    const Result r = run_climb_with_faults("sweep " + quote(sweep) + " -j 2 --out " + quote(out), dir);
     EXPECT_EQ(r.code, 3) << r.err;
     const auto rows = rows_of(out + "/runs.csv");
-    ASSERT_EQ(rows.size(), 5u) << r.err;
-    const std::vector<std::string> order = {"fault_abort", "rti", "fault_segv", "fault_hang", "fault_throw"};
+    ASSERT_EQ(rows.size(), 4u) << r.err;
+    const std::vector<std::string> order = {"fault_abort", "rti", "fault_segv", "fault_throw"};
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const auto& row = rows[i];
         EXPECT_EQ(row.at("solver"), order[i]) << "sweep order";
@@ -442,9 +442,19 @@ TEST(ClimbCli, ACrashingRunIsAnErrorRowAndTheSweepFinishes) {
 #else
     EXPECT_NE(segv.find("killed by signal SIGSEGV"), std::string::npos) << segv;
 #endif
-    EXPECT_NE(rows[3].at("error").find("wall-clock limit of 3 s"), std::string::npos) << rows[3].at("error");
-    EXPECT_NE(rows[4].at("error").find("not a std::exception"), std::string::npos) << rows[4].at("error");
-    EXPECT_NE(r.out.find("5 runs: 0 climbed, 1 not climbed, 4 errors"), std::string::npos) << r.out;
+    EXPECT_NE(rows[3].at("error").find("not a std::exception"), std::string::npos) << rows[3].at("error");
+    EXPECT_NE(r.out.find("4 runs: 0 climbed, 1 not climbed, 3 errors"), std::string::npos) << r.out;
+
+    // A run that never returns is killed at its wall-clock limit (alone in its sweep: a
+    // limit this short could catch a working run on a loaded machine).
+    const std::string hang = dir + "/hang.yaml";
+    std::ofstream(hang) << "walls: [" << wall("ladder") << "]\nsolvers: [fault_hang]\nparameters: {dt_ctrl: 0.05, time_limit: 5}\n";
+    const Result h = run_climb_with_faults("sweep " + quote(hang) + " --run-timeout 2 --out " + quote(dir + "/hang"), dir);
+    EXPECT_EQ(h.code, 3) << h.err;
+    const auto hung = rows_of(dir + "/hang/runs.csv");
+    ASSERT_EQ(hung.size(), 1u);
+    EXPECT_EQ(hung[0].at("status"), "error");
+    EXPECT_NE(hung[0].at("error").find("wall-clock limit of 2 s"), std::string::npos) << hung[0].at("error");
 }
 
 // A full disk (here: no file may grow past 4 kB, RLIMIT_FSIZE, so write() fails with
