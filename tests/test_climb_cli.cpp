@@ -463,8 +463,8 @@ TEST(ClimbCli, ACrashingRunIsAnErrorRowAndTheSweepFinishes) {
 TEST(ClimbCli, AFullDiskNamesThePathAndLosesNothing) {
     const std::string dir = scratch("full_disk");
     const std::string sweep = dir + "/sweep.yaml";
-    // The third wall's copy (random60, 6 kB) is the first file over the limit.
-    std::ofstream(sweep) << "walls: [" << wall("grid") << ", " << wall("ladder") << ", " << wall("random60") << "]\n"
+    // The second wall's copy (random60, 6 kB) is the first file over the limit.
+    std::ofstream(sweep) << "walls: [" << wall("ladder") << ", " << wall("random60") << "]\nsolvers: [rti, sqp]\n"
                          << "parameters: {dt_ctrl: 0.05, time_limit: 5}\n";
     const std::string whole = dir + "/whole", out = dir + "/out";
     ASSERT_EQ(run_climb_binary("sweep " + quote(sweep) + " --out " + quote(whole), dir).code, 0);
@@ -522,7 +522,7 @@ TEST(ClimbCli, AnUnwritableFolderIsAnErrorThatNamesThePath) {
     EXPECT_EQ(run.code, 4) << run.err;
     EXPECT_NE(run.err.find(bad), std::string::npos) << run.err;
     const std::string sweep = dir + "/sweep.yaml";
-    std::ofstream(sweep) << "walls: [" << wall("grid") << "]\nparameters: {dt_ctrl: 0.05, time_limit: 2}\n";
+    std::ofstream(sweep) << "walls: [" << wall("ladder") << "]\nsolvers: [sqp]\nparameters: {dt_ctrl: 0.05, time_limit: 2}\n";
     const Result sw = run_climb_binary("sweep " + quote(sweep) + " --out " + quote(bad), dir);
     EXPECT_EQ(sw.code, 4) << sw.err;
     EXPECT_NE(sw.err.find(bad), std::string::npos) << sw.err;
