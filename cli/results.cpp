@@ -107,14 +107,14 @@ std::vector<std::string> runs_columns() {
                              "max_limbs_in_flight", "lost_support_s", "start_residuals_m", "start_off_holds", "floor_depth_m",
                              "floor_plan_depth_m", "floor_violation_s", "updates", "solver_failures", "first_failure", "iterations_mean",
                              "final_cost", "solve_ms_mean", "solve_ms_median", "solve_ms_p95", "solve_ms_max", "rt_factor",
-                             "run_s", "status", "error"})
+                             "deadline_misses", "run_s", "status", "error"})
         c.push_back(name);
     return c;
 }
 
 const std::set<std::string>& timing_columns() {
     static const std::set<std::string> t = {"solve_ms_mean", "solve_ms_median", "solve_ms_p95", "solve_ms_max",
-                                            "rt_factor", "run_s"};
+                                            "rt_factor", "deadline_misses", "run_s"};
     return t;
 }
 
@@ -177,7 +177,7 @@ std::vector<std::string> runs_row(const RunRecord& r) {
         r.result.floor_violation_time >= 0 ? time_num(r.result.floor_violation_time) : "", std::to_string(r.result.updates),
         std::to_string(r.result.solver_failures), r.first_failure, ran ? num(r.result.mean_iterations) : "",
         ran ? num(r.result.final_cost) : "", num(t.mean), num(t.median), num(t.p95), num(t.max), num(t.realtime_factor),
-        num(r.run_seconds), r.status, error ? one_line(r.error) : ""};
+        t.count ? std::to_string(t.deadline_misses) : "", num(r.run_seconds), r.status, error ? one_line(r.error) : ""};
     row.insert(row.end(), rest.begin(), rest.end());
     return row;
 }

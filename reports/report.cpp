@@ -273,10 +273,11 @@ ReportFiles write_report(const ReportOptions& opt) {
                             Cell(fmt::format("{:.2f}", r.best_height_m)), Cell(std::to_string(r.n_grasps)),
                             Cell(std::to_string(r.support_min)), Cell(ms(r.solve_ms_median)), Cell(ms(r.solve_ms_p95)),
                             Cell(fmt::format("{:.1f}", r.rt_factor)),
+                            Cell(std::to_string(r.deadline_misses), r.deadline_misses ? "changed" : ""),
                             Cell(std::to_string(r.solver_failures), r.solver_failures ? "changed" : ""), Cell(links)});
         }
         doc.table({"run", "wall", "solver", "seed", "climbed", "climb time (s)", "best height (m)", "grasps", "min support",
-                   "solve median (ms)", "solve p95 (ms)", "RT factor", "failed updates", "see"},
+                   "solve median (ms)", "solve p95 (ms)", "RT factor", "deadline misses", "failed updates", "see"},
                   rows,
                   plain(with_images ? fmt::format("{} of {} runs have a climb image (images/<run id>.png).", with_images, res.runs.size())
                                     : "No climb images in this folder (images/<run id>.png): make them with the sweep's --images."));

@@ -201,7 +201,7 @@ Results read_results(const std::string& dir) {
     // The figures runs.csv has (README "Results folder"): each empty or a number.
     static const char* const kIntegers[] = {"grade_index", "problem_id", "seed", "repeat", "planned_moves", "n_grasps",
                                             "support_min", "downward_regrasps", "max_limbs_in_flight", "start_off_holds",
-                                            "updates", "solver_failures"};
+                                            "updates", "solver_failures", "deadline_misses"};
     static const char* const kReals[] = {"climb_time_s", "best_height_m", "support_ge2_frac", "support_ge3_frac",
                                          "lost_support_s", "floor_depth_m", "floor_plan_depth_m", "floor_violation_s",
                                          "iterations_mean", "final_cost", "solve_ms_mean", "solve_ms_median", "solve_ms_p95",
@@ -245,6 +245,7 @@ Results read_results(const std::string& dir) {
         r.solve_ms_median = figure(t, i, "solve_ms_median").value_or(0);
         r.solve_ms_p95 = figure(t, i, "solve_ms_p95").value_or(0);
         r.rt_factor = figure(t, i, "rt_factor").value_or(0);
+        r.deadline_misses = integer(t, i, "deadline_misses").value_or(0);
         r.n_grasps = integer(t, i, "n_grasps").value_or(0);
         r.support_min = integer(t, i, "support_min").value_or(0);
         r.updates = integer(t, i, "updates").value_or(0);

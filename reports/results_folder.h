@@ -35,6 +35,7 @@ struct Run {
     std::optional<double> climb_time_s;
     double best_height_m = 0;
     double solve_ms_median = 0, solve_ms_p95 = 0, rt_factor = 0;
+    int deadline_misses = 0;  // 0 also in folders written before the column
     int n_grasps = 0, support_min = 0, updates = 0, solver_failures = 0;
     std::vector<std::string> limbs;               // limb names, tip order
     std::vector<std::vector<int>> hold_sequences;  // per limb, time order

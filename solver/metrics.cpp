@@ -243,7 +243,10 @@ SolveTimeStats solve_time_stats(const std::vector<double>& seconds, double dt_ct
   if (seconds.empty()) return st;
 
   std::vector<double> ms(seconds.size());
-  for (std::size_t i = 0; i < seconds.size(); ++i) ms[i] = seconds[i] * 1e3;
+  for (std::size_t i = 0; i < seconds.size(); ++i) {
+    ms[i] = seconds[i] * 1e3;
+    st.deadline_misses += seconds[i] > dt_ctrl;
+  }
   std::sort(ms.begin(), ms.end());
   double sum = 0.0;
   for (double v : ms) sum += v;

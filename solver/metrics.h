@@ -161,6 +161,7 @@ struct SolveTimeStats {
   double max = std::numeric_limits<double>::quiet_NaN();     // ms
   double realtime_factor = std::numeric_limits<double>::quiet_NaN();      // dt_ctrl / median
   double realtime_factor_p95 = std::numeric_limits<double>::quiet_NaN();  // dt_ctrl / p95
+  int deadline_misses = 0;  // updates whose solve took longer than dt_ctrl (a real robot's missed deadline)
 };
 
 SolveTimeStats solve_time_stats(const std::vector<double>& seconds, double dt_ctrl);

@@ -168,7 +168,7 @@ TEST(ClimbCli, RunsCsvHasTheDocumentedKeyColumns) {
     for (const char* key : {"run_id", "wall", "wall_hash", "grade", "grade_index", "problem_id", "robot", "solver",
                             "solver_version", "integrator", "seed",
                             "climbed", "climb_time_s", "best_height_m", "n_grasps", "solve_ms_mean", "solve_ms_median",
-                            "solve_ms_p95", "solve_ms_max", "rt_factor", "release", "support_min", "support_ge3_frac",
+                            "solve_ms_p95", "solve_ms_max", "rt_factor", "deadline_misses", "release", "support_min", "support_ge3_frac",
                             "downward_regrasps", "plannable", "planned_moves", "plan_sequences", "status", "error"})
         EXPECT_NE(std::find(cols.begin(), cols.end(), key), cols.end()) << key;
     EXPECT_EQ(std::set<std::string>(cols.begin(), cols.end()).size(), cols.size()) << "a column name twice";
@@ -284,7 +284,7 @@ TEST(ClimbCli, SweepCsvParsesWithTypedColumns) {
         EXPECT_TRUE(row.at("climbed") == "true" || row.at("climbed") == "false");
         EXPECT_EQ(row.at("climb_time_s").empty(), row.at("climbed") == "false");
         for (const char* c : {"best_height_m", "n_grasps", "support_min", "support_ge3_frac", "solve_ms_mean",
-                              "solve_ms_median", "solve_ms_p95", "solve_ms_max", "rt_factor", "dt_ctrl", "seed"})
+                              "solve_ms_median", "solve_ms_p95", "solve_ms_max", "rt_factor", "deadline_misses", "dt_ctrl", "seed"})
             EXPECT_TRUE(is_number(row.at(c))) << c << " = '" << row.at(c) << "'";
         EXPECT_EQ(row.at("dt_ctrl"), "0.05");
         EXPECT_TRUE(row.at("plannable") == "true" || row.at("plannable") == "false" || row.at("plannable").empty());

@@ -482,3 +482,12 @@ TEST(ClimbMetrics, SolveTimeStatsEdgeCases) {
 }
 
 }  // namespace
+
+// A deadline miss is an update whose solve took longer than dt_ctrl; one exactly at
+// dt_ctrl made its deadline. The real-time factor (dt / median) hides them.
+TEST(ClimbMetrics, DeadlineMissesCountTheUpdatesSlowerThanTheirPeriod) {
+  const SolveTimeStats s = solve_time_stats({0.001, 0.003, 0.010, 0.0101, 0.002, 0.05}, 0.01);
+  EXPECT_EQ(s.deadline_misses, 2);
+  EXPECT_GT(s.realtime_factor, 1.0);
+  EXPECT_EQ(solve_time_stats({}, 0.01).deadline_misses, 0);
+}
