@@ -179,6 +179,25 @@ const std::vector<Parameter>& table() {
          }},
         real_param("start_tolerance", "m", "a fitted start tip farther than this from its hold is reported off its hold", F(o.climb.start_tolerance), 0.0, true),
         real_param("plant_tau", "s", "actuator lag of the plant, unknown to the controller (0: none)", F(o.climb.plant_tau), 0.0, false),
+        // Disturbances (README "Disturbances"; solver/climb_options.h Disturbances).
+        {{"fail", "", "a hold gives way: none, time (fail_hold at fail_time), grasp (fail_hold when first grasped) or random (each grasp with fail_probability)"},
+         [](const RunOptions& o) { return o.climb.disturb.fail; },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             if (v != "none" && v != "time" && v != "grasp" && v != "random")
+                 throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not none, time, grasp or random");
+             o.climb.disturb.fail = v;
+         }},
+        int_param("fail_hold", "", "the hold id that gives way (-1: at fail_time the highest hold held, with grasp the first grasped)", F(o.climb.disturb.fail_hold), -1),
+        real_param("fail_time", "s", "when the hold gives way (fail=time)", F(o.climb.disturb.fail_time), 0.0, false),
+        real_param("fail_probability", "", "probability that a grasp's hold gives way (fail=random)", F(o.climb.disturb.fail_probability), 0.0, false),
+        real_param("detect_delay", "s", "the controller is told of a hold that gave way or slipped this long after (< 0: never, it measures only)", F(o.climb.disturb.detect_delay), -1e300, false),
+        real_param("slip_offset", "m", "a grasped hold slips this far down, the tip with it (0: none)", F(o.climb.disturb.slip_offset), 0.0, false),
+        real_param("slip_probability", "", "probability that a grasp's hold slips (once per hold)", F(o.climb.disturb.slip_probability), 0.0, false),
+        real_param("noise_std", "rad, m", "Gaussian sensing noise on every measured joint angle and waist coordinate (0: none)", F(o.climb.disturb.noise_std), 0.0, false),
+        real_param("measure_delay", "s", "the controller measures the plant's state this long ago (whole updates)", F(o.climb.disturb.measure_delay), 0.0, false),
+        real_param("gain_error", "", "the plant's speed gain of each input is 1 + e, e uniform in [-gain_error, gain_error] from the seed", F(o.climb.disturb.gain_error), 0.0, false),
+        real_param("push", "m", "the whole body pushed this far along x over 0.1 s at push_time (0: none)", F(o.climb.disturb.push), -1e300, false),
+        real_param("push_time", "s", "when the push comes", F(o.climb.disturb.push_time), 0.0, false),
         real_param("start_perturbation", "rad", "uniform noise on the start pose's joint angles, drawn from the seed", F(o.climb.start_perturbation), 0.0, false),
         real_param("floor_weight", "", "weight of the floor and wall-edge penalty on every joint (0: none)", F(o.climb.floor_weight), 0.0, false),
         {{"edges", "", "the wall's side edges bound the body: none (the floor only, default) or wall (x in [-width/2, width/2])"},

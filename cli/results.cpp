@@ -77,6 +77,15 @@ void cut_partial_line(const std::string& path, const CsvFile& f, std::vector<std
 const std::vector<std::string> kResultFiles = {"runs.csv", "grasps.csv", "meta.json", "solve_times", "trace", "walls", "images",
                                                "report.html", "report.md", "report", "compare.html", "compare.md"};
 
+// Every disturbance event: "kind hold_id t x y", ';'-separated (README "Disturbances").
+std::string disturbance_events(const climb::solver::ClimbResult& r) {
+    std::string s;
+    for (const auto& e : r.disturbances)
+        s += (s.empty() ? "" : ";") + fmt::format("{} {} {} {} {}", e.kind, e.hold, time_num(e.t), num(std::round(e.x * 1e4) / 1e4),
+                                                  num(std::round(e.y * 1e4) / 1e4));
+    return s;
+}
+
 }  // namespace
 
 std::vector<std::string> runs_columns() {
@@ -89,7 +98,8 @@ std::vector<std::string> runs_columns() {
                              "planned_moves", "plan_sequences", "n_grasps", "limbs",
                              "hold_sequences", "support_min", "support_ge2_frac", "support_ge3_frac", "downward_regrasps",
                              "max_limbs_in_flight", "lost_support_s", "start_residuals_m", "start_off_holds", "floor_depth_m",
-                             "floor_plan_depth_m", "floor_violation_s", "updates", "solver_failures", "first_failure", "iterations_mean",
+                             "floor_plan_depth_m", "floor_violation_s", "disturbance", "disturbance_events", "injected_at_s",
+                             "recovered", "updates", "solver_failures", "first_failure", "iterations_mean",
                              "final_cost", "solve_ms_mean", "solve_ms_median", "solve_ms_p95", "solve_ms_max", "rt_factor",
                              "run_s", "status", "error"})
         c.push_back(name);
@@ -140,7 +150,9 @@ std::vector<std::string> runs_row(const RunRecord& r) {
         ran ? std::to_string(m.max_limbs_in_flight) : "", time_num(r.result.lost_support_time), residuals,
         ran ? std::to_string(r.result.start_off_holds) : "", started ? num(r.result.floor_depth) : "",
         ran ? num(r.result.predicted_floor_depth) : "",
-        r.result.floor_violation_time >= 0 ? time_num(r.result.floor_violation_time) : "", std::to_string(r.result.updates),
+        r.result.floor_violation_time >= 0 ? time_num(r.result.floor_violation_time) : "", r.result.disturbance,
+        disturbance_events(r.result), time_num(r.result.injected_at),
+        std::isnan(r.result.injected_at) ? "" : m.climbed ? "true" : "false", std::to_string(r.result.updates),
         std::to_string(r.result.solver_failures), r.first_failure, ran ? num(r.result.mean_iterations) : "",
         ran ? num(r.result.final_cost) : "", num(t.mean), num(t.median), num(t.p95), num(t.max), num(t.realtime_factor),
         num(r.run_seconds), r.status, error ? one_line(r.error) : ""};

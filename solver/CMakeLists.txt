@@ -10,6 +10,7 @@ add_library(climb_solver STATIC
   ipopt_optimizer.cpp
   boundary.cpp
   closed_loop.cpp
+  disturbance.cpp
   wall_holds.cpp
   climb_options.cpp
   start_pose.cpp

@@ -22,6 +22,52 @@ struct LimbWeights {
     double of(const climb_model& m, int k, double common) const;
 };
 
+// Disturbances (README "Disturbances"): what the plant does that the controller
+// does not expect, to measure whether a climb that replans from the measured state
+// survives it. Every draw comes from ClimbOptions::seed (a stream of its own, so a
+// disturbance does not change the start perturbation). All off by default.
+struct Disturbances {
+    // A hold gives way: "none"; "time": hold fail_hold (an id; -1: the highest hold a
+    // tip holds then) at fail_time; "grasp": hold fail_hold when first grasped (-1:
+    // the first hold grasped after the start); "random": every grasp made during the
+    // climb (not the start's), with probability fail_probability. The plant's hold is
+    // gone (no tip holds it any more) and a tip on it falls away: its limb's own
+    // joints drop it kFallSpeed for kFallDuration, whatever the command.
+    std::string fail = "none";
+    int fail_hold = -1;
+    double fail_time = 10.0;         // s
+    double fail_probability = 0.0;   // per grasp
+    // When the controller's wall learns that a hold gave way or slipped: < 0 never (it
+    // knows only what it measures: the tip away from where the hold was), else this
+    // long after (the hold leaves its OCP and release rule; a slipped one moves there).
+    double detect_delay = -1.0;      // s
+    // A hold slips: at a grasp made during the climb, with probability slip_probability
+    // (once per hold), the hold moves slip_offset straight down over kSlipDuration, the
+    // tips on it dragged along by their limbs' own joints.
+    double slip_offset = 0.0;        // m; 0: none
+    double slip_probability = 0.25;
+    // Sensing: Gaussian noise (standard deviation) on every measured configuration
+    // component (joint angles in rad, the waist in m), and a delay of the measurement
+    // (rounded to whole updates): the controller and its release rule see the plant's
+    // state this long ago.
+    double noise_std = 0.0;          // rad, m
+    double measure_delay = 0.0;      // s
+    // Model mismatch (beside plant_tau): the plant moves input i at (1 + e_i) times the
+    // commanded speed, e_i uniform in [-gain_error, gain_error], drawn once per run.
+    double gain_error = 0.0;
+    // A push: the whole body (joint angles unchanged) moved push metres along x over
+    // kPushDuration from push_time (a kinematic robot has no mass to take an impulse:
+    // the push is the displacement it would cause).
+    double push = 0.0;               // m
+    double push_time = 10.0;         // s
+    static constexpr double kFallSpeed = 0.5, kFallDuration = 0.3;  // m/s, s: a drop of 0.15 m
+    static constexpr double kSlipDuration = 0.2;                    // s
+    static constexpr double kPushDuration = 0.1;                    // s
+    bool any() const {
+        return fail != "none" || slip_offset > 0 || noise_std > 0 || measure_delay > 0 || gain_error > 0 || push != 0;
+    }
+};
+
 struct ClimbOptions {
     std::string optimizer = "rti";
     std::optional<OptimizerOptions> optimizer_options;  // none: default_options(optimizer)
@@ -95,6 +141,7 @@ struct ClimbOptions {
     // first-order lag of time constant plant_tau (s) between commanded and actual
     // speeds, which the controller does not model (robustness to mismatch).
     double plant_tau = 0.0;
+    Disturbances disturb;         // holds that give way or slip, noise, delay, gain errors, a push
     // Start holds per limb (indices into the wall): the start pose is the nominal
     // pose moved onto them (least squares, solver/start_pose.h). Empty: the hold
     // nearest to each tip of the nominal pose. start_on_holds false: the nominal

@@ -1,5 +1,6 @@
 #include "solver/closed_loop.h"
 
+#include "solver/disturbance.h"
 #include "solver/limbs.h"
 #include "solver/plant.h"
 #include "solver/release/release_rule.h"
@@ -66,7 +67,10 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     std::vector<double> tips(2 * nt), tips_next(2 * nt), x_next(nx);
     m.tips(x.data(), tips.data());
 
-    const std::unique_ptr<ReleaseRule> rule = make_release_rule(o.release, m, wall, o);
+    // The controller's wall: the plant's until a disturbance (solver/disturbance.h) makes
+    // them differ and the controller is told; the release rule keeps a reference to it.
+    std::vector<WallHold> controller_wall = wall;
+    const std::unique_ptr<ReleaseRule> rule = make_release_rule(o.release, m, controller_wall, o);
     std::vector<double> qh(nt + 1, 0.0);
     rule->start({0.0, x.data(), tips.data(), qh.data()}, ocp);
 
@@ -109,7 +113,14 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     mo.finish_holds = o.finish_holds;
     mo.finish_limbs = hands;
     const bool finish_rule = !o.finish_holds.empty();
-    HoldingTracker holding(points, nt, mo);
+    // The plant's holds (what a tip can hold): a hold that gives way or slips changes here.
+    std::vector<HoldPoint> plant_points = points;
+    HoldingTracker holding(plant_points, nt, mo);
+    std::optional<Disturber> disturber;
+    if (o.disturb.any() || o.plant_tau > 0) disturber.emplace(m, o, plant_points, controller_wall, ocp);
+    // What the controller measures (with a disturber: delayed, noisy) and its Qh's last tips.
+    std::vector<double> x_meas(nx), tips_meas(2 * nt), tips_meas_prev(2 * nt), u_plant(nu);
+    double waist_meas_prev = 0.0;
     bool supported = false;  // min_support reached at some time
     double below_since = std::numeric_limits<double>::quiet_NaN();
     // The plant check: every joint point inside the floor and the edges, to floor_tolerance.
@@ -136,6 +147,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
             r.status = "floor_violated";
             break;
         }
+        if (disturber) disturber->before_sample(t, holding);
         holding.update(t, tips.data());
         // Done: the waist at the goal, or (the finish rule) a hand has grasped a finish hold.
         const bool done = finish_rule ? finish_reached(holding, mo, t, o.dt_ctrl) : x[m.nlinks + 1] >= o.goal_height;
@@ -154,11 +166,28 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
             }
         }
 
+        // The measured state: the plant's, or with a disturber its delayed, noisy view,
+        // from which the controller also advances Qh (the rise of the tips it measures).
+        std::vector<double>* measured = &x;
+        const double* measured_tips = tips.data();
+        if (disturber) {
+            disturber->measure(x, x_meas);
+            m.tips(x_meas.data(), tips_meas.data());
+            if (step > 0) {
+                for (int k = 0; k < nt; ++k) qh[k] += o.v_ref * o.dt_ctrl - (tips_meas[2 * k + 1] - tips_meas_prev[2 * k + 1]);
+                qh[nt] += o.v_ref * o.dt_ctrl - (x_meas[m.nlinks + 1] - waist_meas_prev);
+                rule->adjust_qh(o.dt_ctrl, qh);
+            }
+            tips_meas_prev = tips_meas;
+            waist_meas_prev = x_meas[m.nlinks + 1];
+            measured = &x_meas;
+            measured_tips = tips_meas.data();
+        }
         for (int k = 0; k <= nt; ++k) ocp.p[m.p_qh + k] = qh[k];
-        rule->update({t, x.data(), tips.data(), qh.data()}, ocp);
+        rule->update({t, measured->data(), measured_tips, qh.data()}, ocp);
 
-        seed_qh(x);
-        const SolveStats st = solver->solve(ocp, x.data());
+        seed_qh(*measured);
+        const SolveStats st = solver->solve(ocp, measured->data());
         ++r.updates;
         iterations += st.iterations;
         r.final_cost = st.cost;
@@ -189,7 +218,12 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         // The plant, integrated by CVODE over the update with u held. A plant that
         // cannot be integrated ends the run (its metrics up to here stay).
         try {
-            plant.advance(u.data(), o.dt_ctrl);
+            if (disturber) {
+                disturber->plant_input(t, x.data(), u.data(), u_plant.data());
+                plant.advance(u_plant.data(), o.dt_ctrl);
+            } else {
+                plant.advance(u.data(), o.dt_ctrl);
+            }
         } catch (const std::exception& e) {
             r.status = std::string("plant_failed: ") + e.what();
             break;
@@ -197,15 +231,19 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         std::copy(plant.state(), plant.state() + nx, x_next.begin());
         check_boundary(x_next.data(), t + o.dt_ctrl);
         m.tips(x_next.data(), tips_next.data());
-        // Qh_k = integral of (v_ref - v_k,y): exactly v_ref dt - (rise of tip k) per update.
-        for (int k = 0; k < nt; ++k) qh[k] += o.v_ref * o.dt_ctrl - (tips_next[2 * k + 1] - tips[2 * k + 1]);
-        qh[nt] += o.v_ref * o.dt_ctrl - (x_next[m.nlinks + 1] - x[m.nlinks + 1]);
-        rule->adjust_qh(o.dt_ctrl, qh);
+        // Qh_k = integral of (v_ref - v_k,y): exactly v_ref dt - (rise of tip k) per update
+        // (with a disturber, of the measured tips, at the next update).
+        if (!disturber) {
+            for (int k = 0; k < nt; ++k) qh[k] += o.v_ref * o.dt_ctrl - (tips_next[2 * k + 1] - tips[2 * k + 1]);
+            qh[nt] += o.v_ref * o.dt_ctrl - (x_next[m.nlinks + 1] - x[m.nlinks + 1]);
+            rule->adjust_qh(o.dt_ctrl, qh);
+        }
         x.swap(x_next);
         tips.swap(tips_next);
     }
 
-    r.metrics = climb_metrics(samples, points, nt, mo);
+    if (disturber) disturber->finish(r);
+    r.metrics = disturber ? climb_metrics(samples, points, nt, mo, r.hold_changes) : climb_metrics(samples, points, nt, mo);
     r.solve_time = solve_time_stats(r.solve_seconds, o.dt_ctrl);
     r.mean_iterations = r.updates ? static_cast<double>(iterations) / r.updates : 0.0;
     if (r.status.empty()) r.status = r.metrics.climbed ? "climbed" : "time_limit";

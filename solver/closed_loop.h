@@ -35,6 +35,15 @@ struct ClimbTraceRow {
     const char* status;
 };
 
+// One disturbance injected (ClimbOptions::disturb), in the order they happened.
+struct DisturbanceEvent {
+    double t;          // s
+    std::string kind;  // "fail" (a hold gave way), "slip" (a hold began to slip), "push", "detected" (the controller told)
+    int hold = -1;     // hold id; -1: none (a push)
+    int limb = -1;     // a tip that held it then (the first), -1: none
+    double x = 0, y = 0;  // where: the hold where it was, or the waist at the push
+};
+
 struct ClimbResult {
     ClimbMetrics metrics;
     SolveTimeStats solve_time;
@@ -63,6 +72,15 @@ struct ClimbResult {
     double floor_violation_time = -1.0;
     double predicted_floor_depth = 0.0;  // the same depth over every update's plan (its states)
     std::vector<ClimbTraceRow> trace;
+    // Disturbances: what was injected, in words ("" nothing: no disturbance set, or
+    // none drawn), when first (s; NaN: never; the continuous ones, noise, delay, gain
+    // errors, plant_tau, at 0), every hold event, and the plant's holds at the end (a
+    // hold that gave way has NaN coordinates; a slipped one where it slipped to).
+    std::string disturbance;
+    double injected_at = std::numeric_limits<double>::quiet_NaN();
+    std::vector<DisturbanceEvent> disturbances;
+    std::vector<HoldPoint> plant_holds;
+    std::vector<HoldChange> hold_changes;  // the plant's holds over time (climb_metrics)
 };
 
 // `model` is a frozen-Qh robot (patent10: Qh a parameter, the patent's rule) or

@@ -94,8 +94,19 @@ int HoldingTracker::support() const {
 ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
                            const std::vector<HoldPoint>& holds, int ntips,
                            const MetricsOptions& options) {
+  return climb_metrics(samples, holds, ntips, options, {});
+}
+
+ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
+                           const std::vector<HoldPoint>& holds, int ntips,
+                           const MetricsOptions& options, const std::vector<HoldChange>& changes) {
   if (ntips < 0) throw std::invalid_argument("climb_metrics: ntips < 0");
-  HoldingTracker tracker(holds, ntips, options);
+  std::vector<HoldPoint> live = holds;  // the holds as they are at each sample
+  for (const HoldChange& c : changes)
+    if (c.hold < 0 || static_cast<std::size_t>(c.hold) >= holds.size())
+      throw std::invalid_argument("climb_metrics: a hold change of hold index " + std::to_string(c.hold) + ", not a hold");
+  std::size_t next_change = 0;
+  HoldingTracker tracker(live, ntips, options);
   if (std::isnan(options.t_grasp_min)) throw std::invalid_argument("climb_metrics: t_grasp_min is NaN");
   const std::size_t n = samples.size();
   const std::size_t nt = static_cast<std::size_t>(ntips);
@@ -138,6 +149,11 @@ ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
   // Which hold (index into holds, -1: none) each tip holds at each sample.
   std::vector<int> held(n * nt, -1);  // held[i * nt + k]
   for (std::size_t i = 0; i < n; ++i) {
+    for (; next_change < changes.size() && changes[next_change].t <= samples[i].t + 1e-9; ++next_change) {
+      HoldPoint& p = live[static_cast<std::size_t>(changes[next_change].hold)];
+      p.x = changes[next_change].x;
+      p.y = changes[next_change].y;
+    }
     const std::vector<int>& h = tracker.update(samples[i].tip_xy.data());
     std::copy(h.begin(), h.end(), held.begin() + static_cast<std::ptrdiff_t>(i * nt));
   }

@@ -138,6 +138,21 @@ ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
                            const std::vector<HoldPoint>& holds, int ntips,
                            const MetricsOptions& options = MetricsOptions{});
 
+// A hold that moves or vanishes during the run (a disturbance, solver/climb_options.h):
+// from the first sample at or after t, hold `hold` (index into holds) is at (x, y), or,
+// with NaN coordinates, is no hold any more (no tip can hold it). Changes in time order.
+// climb_metrics with changes judges holding against the holds as they were at each
+// sample; hold ids, heights for downward regrasps and the finish rule keep the holds
+// as given.
+struct HoldChange {
+  double t;
+  int hold;
+  double x, y;
+};
+ClimbMetrics climb_metrics(const std::vector<ClimbSample>& samples,
+                           const std::vector<HoldPoint>& holds, int ntips,
+                           const MetricsOptions& options, const std::vector<HoldChange>& changes);
+
 // Linear-interpolation quantile of `values` (any order), q in [0, 1]: with the values
 // sorted x_0 <= ... <= x_{n-1} and h = q (n - 1), the result is
 // x_floor(h) + (h - floor(h)) (x_floor(h)+1 - x_floor(h))  (Hyndman-Fan type 7, numpy's
