@@ -18,7 +18,8 @@ add_executable(climb_tests
   test_riccati.cpp
   test_qh_predicted.cpp
   test_nlopt.cpp
-  test_floor.cpp test_release_rules.cpp)
+  test_floor.cpp test_release_rules.cpp
+  test_disturbances.cpp)
 target_include_directories(climb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(climb_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(climb_tests PRIVATE climb_codegen_core climb_models climb_reference climb_solver
