@@ -15,6 +15,7 @@ add_library(climb_reports STATIC
   markdown_writer.cpp
   plots.cpp
   grades.cpp
+  robustness.cpp
   report.cpp
   compare.cpp
   report_command.cpp)

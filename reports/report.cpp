@@ -11,6 +11,7 @@
 
 #include "reports/document.h"
 #include "reports/grades.h"
+#include "reports/robustness.h"
 #include "reports/plots.h"
 #include "reports/statistics.h"
 
@@ -155,6 +156,7 @@ ReportFiles write_report(const ReportOptions& opt) {
         Text toc = plain("Contents: ") + link("summary", "#summary") + plain(" · ");
         // Real routes (walls with a grade) get their own section.
         if (has_grades(res)) toc = toc + link("grades", "#grades") + plain(" · ");
+        if (has_disturbances(res)) toc = toc + link("robustness", "#robustness") + plain(" · ");
         toc = toc + link("runs", "#runs") + plain(" · ") +
                    link("hold choice", "#holds") + plain(" · ") + link("plots", "#plots");
         // `climb compare` may have written its verdict beside this report.
@@ -242,6 +244,13 @@ ReportFiles write_report(const ReportOptions& opt) {
 
     // --- Walls that carry a grade.
     if (has_grades(res)) add_grade_section(doc, res, labels, configs);
+
+    // --- Runs with disturbances: success against strength per solver.
+    if (has_disturbances(res))
+        add_robustness_section(doc, res, [&](const std::string& name, const XYPlot& p) {
+            plot_lines((plots_dir / name).string(), p);
+            return add_svg(name);
+        });
 
     // --- Every run.
     doc.heading(2, "Runs", "runs");
