@@ -91,7 +91,8 @@ gtest_discover_tests(climb_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 # Reports and `climb compare`: the statistics, then both commands on results folders made
 # by the built `climb` binary. libxml2's HTML parser checks the HTML they write.
 find_package(LibXml2 REQUIRED)
-add_executable(climb_reports_tests test_mann_whitney.cpp test_compare.cpp test_reports.cpp test_grades.cpp)
+add_executable(climb_reports_tests test_mann_whitney.cpp test_compare.cpp test_reports.cpp test_grades.cpp
+  test_robustness_report.cpp)
 target_compile_definitions(climb_reports_tests PRIVATE CLIMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            CLIMB_BINARY="$<TARGET_FILE:climb>")
 target_link_libraries(climb_reports_tests PRIVATE climb_reports LibXml2::LibXml2 GTest::gtest GTest::gtest_main)

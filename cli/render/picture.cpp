@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <sstream>
 
 #include "cli/render/style.h"
 
@@ -338,6 +339,29 @@ Image ClimbPainter::draw(const View& v) {
              true, true);
     }
 
+    // --- disturbances (runs.csv disturbance_events: "kind hold t x y"): a red cross where a
+    // hold gave way or began to slip (a line down to where it slipped to) or the waist was
+    // pushed, labelled with what and when; a frame shows those that have happened by then ---
+    {
+        std::istringstream events(s.get("disturbance_events"));
+        std::string item;
+        const double slip = std::atof(s.get("slip_offset").c_str());
+        while (std::getline(events, item, ';')) {
+            std::istringstream f(item);
+            std::string kind;
+            int hold = -1;
+            double t = 0, x = 0, y = 0;
+            if (!(f >> kind >> hold >> t >> x >> y) || kind == "detected" || t > t_now + 1e-9) continue;
+            const Vec2 c = P({x, y});
+            const double a = 7 * u;
+            if (kind == "slip" && slip > 0) gl.polyline({S(c), S(P({x, y - slip}))}, 2.0 * u * k, kFailColor);
+            gl.polyline({S({c.x - a, c.y - a}), S({c.x + a, c.y + a})}, 2.4 * u * k, kFailColor);
+            gl.polyline({S({c.x - a, c.y + a}), S({c.x + a, c.y - a})}, 2.4 * u * k, kFailColor);
+            const std::string what = kind == "fail" ? "gave way" : kind == "slip" ? "slipped" : kind;
+            text(c.x - a - 2 * u, c.y + a, what + " " + fixed(t, 1) + " s", fs(v.frame ? 8.5 : 10), kFailColor, 1, 0, true, true);
+        }
+    }
+
     // --- the robot now (the last pose, or the frame's) ---
     draw_pose(s.trace[i_now], 1.0, bone_w * (v.frame ? 1.0 : 1.15));
 
@@ -378,8 +402,10 @@ Image ClimbPainter::draw(const View& v) {
                 (s.get("support_ge3_frac").empty() ? std::string("?") : fixed(100 * std::atof(s.get("support_ge3_frac").c_str()), 0)) +
                 "% of the time · " + s.get("downward_regrasps") + " downward regrasps",
             "run " + s.run_id + " (" + s.get("wall_hash") + ")",
+            s.get("disturbance").empty() ? std::string() : "disturbance: " + s.get("disturbance"),
         };
         for (const std::string& l : lines) {
+            if (l.empty()) continue;
             for (const std::string& piece : wrap(l, fs(12), panel_x1 - panel_x0)) {
                 text(panel_x0, y, piece, fs(12), kMutedText);
                 y += fs(12) * 1.35;
