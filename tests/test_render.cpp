@@ -282,3 +282,29 @@ TEST(Render, RobotFileGivesBonesWithTheirLimbs) {
     EXPECT_EQ(b[9].from, 9);
     EXPECT_EQ(b[9].limb, 3);
 }
+
+// A disturbance (runs.csv disturbance_events) is drawn where it happened: a red cross
+// over the hold that gave way, only in frames from its time on.
+TEST(Render, MarksWhereAHoldGaveWay) {
+    TinyFolder f("disturbance");
+    std::string runs = slurp(f.dir / "runs.csv");
+    const std::size_t eol = runs.find('\n');
+    runs.insert(eol, ",disturbance,disturbance_events");
+    runs.insert(runs.size() - 1, ",hold 1 gave way at 1.00 s,fail 1 1 0.3 0.3");
+    write(f.dir / "runs.csv", runs);
+    RenderOptions o = f.options();
+    o.field = false;
+    o.gif = false;
+    std::string err;
+    ASSERT_TRUE(render_run(f.dir.string(), kRunId, o, &err)) << err;
+    const Image img = f.overview();
+    const PlotLayout L = plot_layout(climb::walls::load_wall((f.dir / "walls" / (std::string(kHash) + ".yaml")).string()),
+                                     img.width, img.height, false);
+    EXPECT_LE(dist(pixel(img, L.to_px({0.3, 0.3})), kFailColor), 8) << "the cross over hold 1";
+    EXPECT_LE(dist(pixel(img, L.to_px({-0.3, 0.3})), stability_color(1.0)), 1) << "hold 0 as it was";
+    // The first frame (t = 0) is before it: hold 1 as it was there.
+    const Image frame = read_png((f.dir / "images" / kRunId / "frame_0000.png").string());
+    const PlotLayout Lf = plot_layout(climb::walls::load_wall((f.dir / "walls" / (std::string(kHash) + ".yaml")).string()),
+                                      frame.width, frame.height, true);
+    EXPECT_GT(dist(pixel(frame, Lf.to_px({0.3, 0.3})), kFailColor), 40);
+}

@@ -358,7 +358,7 @@ Image ClimbPainter::draw(const View& v) {
             gl.polyline({S({c.x - a, c.y - a}), S({c.x + a, c.y + a})}, 2.4 * u * k, kFailColor);
             gl.polyline({S({c.x - a, c.y + a}), S({c.x + a, c.y - a})}, 2.4 * u * k, kFailColor);
             const std::string what = kind == "fail" ? "gave way" : kind == "slip" ? "slipped" : kind;
-            text(c.x - a - 2 * u, c.y + a, what + " " + fixed(t, 1) + " s", fs(v.frame ? 8.5 : 10), kFailColor, 1, 0, true, true);
+            text(c.x, c.y + a + 1.5 * u, what + " " + fixed(t, 1) + " s", fs(v.frame ? 8.5 : 10), kFailColor, 0.5, 0, true, true);
         }
     }
 
@@ -521,6 +521,15 @@ Image ClimbPainter::draw(const View& v) {
                 curve.push_back(q);
             }
             gl.polyline(curve, 1.8 * u * k, faded(kBodyColor, 0.75));
+            // When a disturbance struck (a hold gave way or slipped, a push): a red dashed line.
+            std::istringstream events(s.get("disturbance_events"));
+            for (std::string item; std::getline(events, item, ';');) {
+                std::istringstream f(item);
+                std::string kind;
+                double t = 0;
+                if (!(f >> kind >> t >> t) || kind == "detected" || t > t_now + 1e-9) continue;
+                gl.dashed(S({TX(t), ty0}), S({TX(t), hy1}), 1.4 * u * k, 4 * u * k, 3 * u * k, faded(kFailColor, 0.8));
+            }
             if (s.climbed && s.climb_time <= t_now + 1e-9) {
                 gl.disc(S({TX(s.climb_time), HY(s.goal_height)}), 4 * u * k, kGoalColor);
             }
