@@ -278,6 +278,35 @@ TEST(ClimbCli, SameSweepGivesTheSameCsvWithOneOrTwoJobs) {
     EXPECT_EQ(slurp(dir + "/j1/grasps.csv"), slurp(dir + "/j2/grasps.csv"));
 }
 
+// Disturbances that draw from the seed (a hold per grasp, noise, gains) and their columns:
+// the same CSV with one or two jobs. Short climbs: the draws are the point.
+TEST(ClimbCli, DisturbedRunsGiveTheSameCsvWithOneOrTwoJobs) {
+    const std::string dir = scratch("disturbed");
+    const std::string path = dir + "/sweep.yaml";
+    std::ofstream(path) << "name: disturbed\nwalls: [" << wall("grid") << "]\nsolvers: [rti]\nseeds: [0, 1]\n"
+                        << "parameters: {dt_ctrl: 0.05, time_limit: 6}\nsweeps:\n"
+                        << "  - parameters: {fail: random, fail_probability: 0.3, noise_std: 0.003}\n"
+                        << "  - parameters: {gain_error: 0.3, slip_offset: 0.05, slip_probability: 0.5}\n";
+    const Result one = run_climb_binary("sweep " + quote(path) + " -j 1 --out " + quote(dir + "/j1"), dir);
+    ASSERT_EQ(one.code, 0) << one.err;
+    const Result two = run_climb_binary("sweep " + quote(path) + " -j 2 --out " + quote(dir + "/j2"), dir);
+    ASSERT_EQ(two.code, 0) << two.err;
+    EXPECT_EQ(untimed(dir + "/j1/runs.csv"), untimed(dir + "/j2/runs.csv"));
+    EXPECT_EQ(slurp(dir + "/j1/grasps.csv"), slurp(dir + "/j2/grasps.csv"));
+    const CsvFile f = read_csv(dir + "/j1/runs.csv");
+    ASSERT_EQ(f.rows.size(), 5u);
+    const auto& h = f.rows[0];
+    const auto col = [&](const char* name) { return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin()); };
+    ASSERT_LT(col("disturbance_events"), h.size());
+    for (std::size_t i = 1; i < f.rows.size(); ++i) {
+        EXPECT_EQ(f.rows[i][col("injected_at_s")], "0") << "noise and gains act from the start";
+        EXPECT_NE(f.rows[i][col("recovered")], "") << f.rows[i][col("disturbance")];
+    }
+    EXPECT_NE(f.rows[1][col("disturbance")].find("sensing noise 0.003"), std::string::npos);
+    EXPECT_NE(f.rows[3][col("disturbance")].find("speed gains "), std::string::npos);
+    EXPECT_NE(f.rows[1][col("disturbance")], f.rows[2][col("disturbance")]) << "seeds 0 and 1 draw differently";
+}
+
 TEST(ClimbCli, ResumeAfterAKilledSweepLeavesNoDuplicateOrPartialRow) {
     const std::string dir = scratch("resume");
     const std::string sweep = write_sweep(dir), out = dir + "/out";
