@@ -196,7 +196,7 @@ const std::vector<Parameter>& table() {
         real_param("noise_std", "rad, m", "Gaussian sensing noise on every measured joint angle and waist coordinate (0: none)", F(o.climb.disturb.noise_std), 0.0, false),
         real_param("measure_delay", "s", "the controller measures the plant's state this long ago (whole updates)", F(o.climb.disturb.measure_delay), 0.0, false),
         real_param("gain_error", "", "the plant's speed gain of each input is 1 + e, e uniform in [-gain_error, gain_error] from the seed", F(o.climb.disturb.gain_error), 0.0, false),
-        real_param("push", "m", "the whole body pushed this far along x over 0.1 s at push_time (0: none)", F(o.climb.disturb.push), -1e300, false),
+        real_param("push", "m", "the whole body pushed this far along x within the update at push_time (0: none)", F(o.climb.disturb.push), -1e300, false),
         real_param("push_time", "s", "when the push comes", F(o.climb.disturb.push_time), 0.0, false),
         real_param("start_perturbation", "rad", "uniform noise on the start pose's joint angles, drawn from the seed", F(o.climb.start_perturbation), 0.0, false),
         real_param("floor_weight", "", "weight of the floor and wall-edge penalty on every joint (0: none)", F(o.climb.floor_weight), 0.0, false),

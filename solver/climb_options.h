@@ -55,14 +55,14 @@ struct Disturbances {
     // Model mismatch (beside plant_tau): the plant moves input i at (1 + e_i) times the
     // commanded speed, e_i uniform in [-gain_error, gain_error], drawn once per run.
     double gain_error = 0.0;
-    // A push: the whole body (joint angles unchanged) moved push metres along x over
-    // kPushDuration from push_time (a kinematic robot has no mass to take an impulse:
-    // the push is the displacement it would cause).
+    // A push: the whole body (joint angles unchanged) moved push metres along x within
+    // the one control update that starts at push_time, too fast for the controller to
+    // act against (a kinematic robot has no mass to take an impulse: the push is the
+    // displacement it would cause).
     double push = 0.0;               // m
     double push_time = 10.0;         // s
     static constexpr double kFallSpeed = 0.5, kFallDuration = 0.3;  // m/s, s: a drop of 0.15 m
     static constexpr double kSlipDuration = 0.2;                    // s
-    static constexpr double kPushDuration = 0.1;                    // s
     bool any() const {
         return fail != "none" || slip_offset > 0 || noise_std > 0 || measure_delay > 0 || gain_error > 0 || push != 0;
     }

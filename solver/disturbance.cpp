@@ -181,13 +181,11 @@ void Disturber::plant_input(double t, const double* x, const double* u, double* 
     const int nu = m_.nu;
     for (int i = 0; i < nu; ++i) u_plant[i] = gain_[static_cast<std::size_t>(i)] * u[i];
     if (d_.push != 0) {
-        const int n = steps_of(Disturbances::kPushDuration);
-        if (t >= d_.push_time - 1e-9 && t < d_.push_time + (n - 0.5) * o_.dt_ctrl) {
-            if (t < d_.push_time + 0.5 * o_.dt_ctrl) {
-                const double* ws = x + m_.nlinks;
-                events_.push_back({t, "push", -1, -1, ws[0], ws[1]});
-            }
-            u_plant[m_.nlinks] += d_.push / (n * o_.dt_ctrl);  // the waist's x speed: the whole body moves
+        // The update that starts at push_time (the first at or after it).
+        if (t >= d_.push_time - 1e-9 && t < d_.push_time + o_.dt_ctrl - 1e-9) {
+            const double* ws = x + m_.nlinks;
+            events_.push_back({t, "push", -1, -1, ws[0], ws[1]});
+            u_plant[m_.nlinks] += d_.push / o_.dt_ctrl;  // the waist's x speed: the whole body moves
         }
     }
     drags_.erase(std::remove_if(drags_.begin(), drags_.end(), [&](const Drag& d) { return t >= d.until; }), drags_.end());

@@ -18,8 +18,8 @@ sweeps:
   - parameters: {fail: random, fail_probability: [0.05, 0.1, 0.2]}
   - parameters: {fail: random, fail_probability: [0.05, 0.1, 0.2], detect_delay: 0.5}
   - parameters: {slip_offset: [0.03, 0.06, 0.12]}
-  - parameters: {noise_std: [0.002, 0.005, 0.01]}
+  - parameters: {noise_std: [0.005, 0.01, 0.02]}
   - parameters: {measure_delay: [0.02, 0.06, 0.1]}
-  - parameters: {gain_error: [0.1, 0.25, 0.5]}
-  - parameters: {plant_tau: [0.05, 0.1, 0.2]}
-  - parameters: {push: [0.03, 0.06, 0.12]}
+  - parameters: {gain_error: [0.25, 0.5, 0.75]}
+  - parameters: {plant_tau: [0.1, 0.2, 0.4]}
+  - parameters: {push: [0.1, 0.2, 0.4]}
