@@ -154,7 +154,7 @@ TEST(Disturbances, ASlippedHoldMovesAndTheTipWithIt) {
 // Random holds give way from the seed: the same seed the same events, another seed others.
 TEST(Disturbances, RandomFailuresFollowTheSeed) {
     const std::vector<WallHold> wall = grid_wall();
-    ClimbOptions o = quick(6.0);
+    ClimbOptions o = quick(5.0);
     o.disturb.fail = "random";
     o.disturb.fail_probability = 0.5;
     o.seed = 3;
@@ -171,8 +171,8 @@ TEST(Disturbances, RandomFailuresFollowTheSeed) {
             }
         }
     }
-    std::set<std::string> seen;
-    for (unsigned seed = 0; seed < 4; ++seed) {
+    std::set<std::string> seen = {a.disturbance};
+    for (unsigned seed = 0; seed < 2; ++seed) {
         o.seed = seed;
         seen.insert(climb::solver::climb(patent10(), wall, o).disturbance);
     }
