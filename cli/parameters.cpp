@@ -62,12 +62,15 @@ Parameter real_param(const char* name, const char* unit, const char* help, Get f
             }};
 }
 
+// An integer field with bounds: the upper one keeps a run's memory and time per update
+// within reach (README "Limits").
 template <class Get>
-Parameter int_param(const char* name, const char* unit, const char* help, Get field, int lower) {
+Parameter int_param(const char* name, const char* unit, const char* help, Get field, int lower, int upper) {
     return {{name, unit, help}, [field](const RunOptions& o) { return std::to_string(field(o)); },
-            [field, lower](RunOptions& o, const std::string& n, const std::string& v) {
+            [field, lower, upper](RunOptions& o, const std::string& n, const std::string& v) {
                 const int i = parse_int(n, v);
                 require(i >= lower, n, v, fmt::format("must be >= {}", lower).c_str());
+                require(i <= upper, n, v, fmt::format("must be <= {}", upper).c_str());
                 field(o) = i;
             }};
 }
@@ -119,7 +122,7 @@ const std::vector<Parameter>& table() {
         real_param("time_limit", "s", "a run that has not reached the goal by then fails", F(o.climb.time_limit), 0.0, true),
         real_param("goal_height", "m", "waist height that completes the climb", F(o.climb.goal_height), 0.0, true),
         real_param("v_ref", "m/s", "reference climbing speed of the speed-lag weights", F(o.climb.v_ref), 0.0, false),
-        int_param("stages", "", "shooting stages over the horizon", F(o.climb.stages), 1),
+        int_param("stages", "", "shooting stages over the horizon", F(o.climb.stages), 1, kMaxStages),
         real_param("horizon", "s", "prediction horizon T", F(o.climb.horizon), 0.0, true),
         real_param("sigma", "1/m^2", "width of the holds' potential wells", F(o.climb.sigma), 0.0, true),
         real_param("u_bound", "rad/s, m/s", "input bound |u_i|", F(o.climb.u_bound), 0.0, true),
@@ -168,7 +171,7 @@ const std::vector<Parameter>& table() {
         real_param("r_grasp", "m", "a tip this close to a hold starts holding it", F(o.climb.metrics.r_grasp), 0.0, true),
         real_param("r_release", "m", "a holding tip lets go beyond this distance (>= r_grasp)", F(o.climb.metrics.r_release), 0.0, true),
         real_param("t_grasp_min", "s", "shortest holding interval that counts as a grasp", F(o.climb.metrics.t_grasp_min), 0.0, false),
-        int_param("min_support", "", "limbs that must hold once they have (0: no support rule)", F(o.climb.min_support), 0),
+        int_param("min_support", "", "limbs that must hold once they have (0: no support rule)", F(o.climb.min_support), 0, 32),
         real_param("support_grace", "s", "support below min_support for longer than this ends the run lost_support", F(o.climb.support_grace), 0.0, false),
         {{"start_on_holds", "", "true: the nominal pose fitted onto start holds (default); false: the nominal pose"},
          [](const RunOptions& o) { return std::string(o.climb.start_on_holds ? "true" : "false"); },
@@ -187,12 +190,24 @@ const std::vector<Parameter>& table() {
                  throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not none, time, grasp or random");
              o.climb.disturb.fail = v;
          }},
-        int_param("fail_hold", "", "the hold id that gives way (-1: at fail_time the highest hold held, with grasp the first grasped)", F(o.climb.disturb.fail_hold), -1),
+        int_param("fail_hold", "", "the hold id that gives way (-1: at fail_time the highest hold held, with grasp the first grasped)", F(o.climb.disturb.fail_hold), -1, 1000000000),
         real_param("fail_time", "s", "when the hold gives way (fail=time)", F(o.climb.disturb.fail_time), 0.0, false),
-        real_param("fail_probability", "", "probability that a grasp's hold gives way (fail=random)", F(o.climb.disturb.fail_probability), 0.0, false),
+        {{"fail_probability", "", "probability that a grasp's hold gives way (fail=random)"},
+         [](const RunOptions& o) { return format_number(o.climb.disturb.fail_probability); },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             const double d = parse_real(n, v);
+             require(d >= 0 && d <= 1, n, v, "must be in [0, 1]");
+             o.climb.disturb.fail_probability = d;
+         }},
         real_param("detect_delay", "s", "the controller is told of a hold that gave way or slipped this long after (< 0: never, it measures only)", F(o.climb.disturb.detect_delay), -1e300, false),
         real_param("slip_offset", "m", "a grasped hold slips this far down, the tip with it (0: none)", F(o.climb.disturb.slip_offset), 0.0, false),
-        real_param("slip_probability", "", "probability that a grasp's hold slips (once per hold)", F(o.climb.disturb.slip_probability), 0.0, false),
+        {{"slip_probability", "", "probability that a grasp's hold slips (once per hold)"},
+         [](const RunOptions& o) { return format_number(o.climb.disturb.slip_probability); },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             const double d = parse_real(n, v);
+             require(d >= 0 && d <= 1, n, v, "must be in [0, 1]");
+             o.climb.disturb.slip_probability = d;
+         }},
         real_param("noise_std", "rad, m", "Gaussian sensing noise on every measured joint angle and waist coordinate (0: none)", F(o.climb.disturb.noise_std), 0.0, false),
         real_param("measure_delay", "s", "the controller measures the plant's state this long ago (whole updates)", F(o.climb.disturb.measure_delay), 0.0, false),
         real_param("gain_error", "", "the plant's speed gain of each input is 1 + e, e uniform in [-gain_error, gain_error] from the seed", F(o.climb.disturb.gain_error), 0.0, false),
@@ -222,7 +237,7 @@ const std::vector<Parameter>& table() {
              else if (v == "fractional") o.solver.warm_start = WarmStart::Fractional;
              else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not keep, shift or fractional");
          }},
-        int_param("max_iterations", "", "iterations (nlopt: evaluations) per update, at most", F(o.solver.max_iterations), 1),
+        int_param("max_iterations", "", "iterations (nlopt: evaluations) per update, at most", F(o.solver.max_iterations), 1, kMaxIterations),
         real_param("kkt_tolerance", "", "converged below this KKT residual", F(o.solver.kkt_tolerance), 0.0, true),
         {{"nlopt_algorithm", "", "nlopt: slsqp, lbfgs or mma"},
          [](const RunOptions& o) { return o.solver.nlopt.algorithm; },
@@ -232,7 +247,7 @@ const std::vector<Parameter>& table() {
              o.solver.nlopt.algorithm = v;
          }},
         real_param("nlopt_max_seconds", "s", "nlopt: time budget per update (0: none; makes runs depend on the machine)", F(o.solver.nlopt.max_seconds), 0.0, false),
-        int_param("cgmres_kmax", "", "cgmres: GMRES iterations per update", F(o.solver.cgmres.kmax), 1),
+        int_param("cgmres_kmax", "", "cgmres: GMRES iterations per update", F(o.solver.cgmres.kmax), 1, kMaxGmresIterations),
         real_param("cgmres_zeta", "1/s", "cgmres: continuation gain (0: 0.5 / dt_ctrl)", F(o.solver.cgmres.zeta), 0.0, false),
     };
 #undef F
@@ -275,6 +290,17 @@ RunOptions make_run_options(const std::string& solver, double wall_goal_height, 
     if (o.climb.metrics.r_release < o.climb.metrics.r_grasp)
         throw std::invalid_argument(fmt::format("parameters 'r_release' ({}) / 'r_grasp' ({}): r_release must be >= r_grasp",
                                                 o.climb.metrics.r_release, o.climb.metrics.r_grasp));
+    // A run's length in control updates, in floating point first (the closed loop counts
+    // them in an int): at least one update, at most kMaxUpdates.
+    if (o.climb.dt_ctrl > o.climb.time_limit)
+        throw std::invalid_argument(fmt::format("parameters 'dt_ctrl' ({} s) / 'time_limit' ({} s): the update period is "
+                                                "longer than the whole run",
+                                                o.climb.dt_ctrl, o.climb.time_limit));
+    if (o.climb.time_limit / o.climb.dt_ctrl > kMaxUpdates)
+        throw std::invalid_argument(fmt::format("parameters 'time_limit' ({} s) / 'dt_ctrl' ({} s): {:.3g} control updates, "
+                                                "more than the {} a run may have",
+                                                o.climb.time_limit, o.climb.dt_ctrl, o.climb.time_limit / o.climb.dt_ctrl,
+                                                kMaxUpdates));
     // The horizon's stages must be longer than nothing the integrators can take.
     if (o.climb.horizon / o.climb.stages < 1e-4)
         throw std::invalid_argument("parameters 'horizon' / 'stages': stages shorter than 0.1 ms");
