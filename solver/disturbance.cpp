@@ -45,7 +45,8 @@ Disturber::Disturber(const climb_model& m, const ClimbOptions& o, std::vector<Ho
         std::uniform_real_distribution<double> e(-d_.gain_error, d_.gain_error);
         for (double& g : gain_) g = 1.0 + e(rng_);
     }
-    delay_steps_ = static_cast<int>(std::lround(d_.measure_delay / o.dt_ctrl));
+    // Whole updates, no more than the run has (a longer delay measures the start throughout).
+    delay_steps_ = static_cast<int>(std::min(std::round(d_.measure_delay / o.dt_ctrl), std::ceil(o.time_limit / o.dt_ctrl) + 1));
     // A limb's own joints: from its tip's link up, while no other tip hangs below.
     std::vector<int> users(static_cast<std::size_t>(m.nlinks), 0);
     for (int k = 0; k < m.ntips; ++k)
