@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 #include <vector>
 
@@ -13,6 +14,15 @@ namespace {
 
 // style.h's key colours (limbs, goal, failure, text, white), kept exact in every palette.
 const unsigned kKeep[] = {0x0072b2, 0xd55e00, 0x009e73, 0xcc79a7, 0x1b7a3a, 0xb3261e, 0x202020, 0xffffff};
+
+// giflib's median cut (GifQuantizeBuffer, quantize.c) sorts with a comparator that
+// reads a file-static axis: two palettes made at once on two render threads mix up
+// their sorts, and the same run's GIF came out differently in parallel
+// (Render.ParallelRendersMatchSerialOnes, about one run in ten). One at a time.
+std::mutex& quantize_mutex() {
+    static std::mutex m;
+    return m;
+}
 
 std::runtime_error gif_error(const std::string& what, int code) {
     const char* msg = GifErrorString(code);
@@ -38,7 +48,12 @@ GifWriter::GifWriter(const std::string& path, int width, int height, const Image
     // 248 from the picture, and the picture's key colours exactly (a frame may show some that
     // the overview has few pixels of, e.g. the red time cursor).
     int ncolors = 256 - static_cast<int>(sizeof kKeep / sizeof kKeep[0]);
-    if (GifQuantizeBuffer(sw, sh, &ncolors, r.data(), g.data(), b.data(), out.data(), colors) != GIF_OK)
+    int quantized;
+    {
+        const std::lock_guard<std::mutex> lock(quantize_mutex());
+        quantized = GifQuantizeBuffer(sw, sh, &ncolors, r.data(), g.data(), b.data(), out.data(), colors);
+    }
+    if (quantized != GIF_OK)
         throw std::runtime_error(path + ": giflib could not make a palette");
     for (unsigned hex : kKeep) colors[ncolors++] = {static_cast<GifByteType>(hex >> 16), static_cast<GifByteType>(hex >> 8), static_cast<GifByteType>(hex)};
     for (int i = 0; i < ncolors; ++i) palette_.insert(palette_.end(), {colors[i].Red, colors[i].Green, colors[i].Blue});
