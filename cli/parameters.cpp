@@ -75,6 +75,17 @@ Parameter int_param(const char* name, const char* unit, const char* help, Get fi
             }};
 }
 
+// A true/false field.
+template <class Get>
+Parameter bool_param(const char* name, const char* help, Get field) {
+    return {{name, "", help}, [field](const RunOptions& o) { return std::string(field(o) ? "true" : "false"); },
+            [field](RunOptions& o, const std::string& n, const std::string& v) {
+                if (v == "true") field(o) = true;
+                else if (v == "false") field(o) = false;
+                else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not true or false");
+            }};
+}
+
 // A hands' or feet's weight: empty (the common weight) unless given.
 template <class Get>
 Parameter group_weight(const char* name, const char* help, Get field) {
@@ -152,20 +163,8 @@ const std::vector<Parameter>& table() {
         real_param("qh_leak", "1/s", "arbitration: leak of Qh", F(o.climb.qh_leak), 0.0, false),
         real_param("regrasp_timeout", "s", "arbitration: time in flight before settling for a near hold", F(o.climb.regrasp_timeout), 0.0, true),
         real_param("reach_fraction", "", "arbitration: holds offered within this fraction of a limb's length", F(o.climb.reach_fraction), 0.0, true),
-        {{"match_hands", "", "arbitration: a hand may take the hold the other hand holds (matching), true or false"},
-         [](const RunOptions& o) { return std::string(o.climb.match_hands ? "true" : "false"); },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             if (v == "true") o.climb.match_hands = true;
-             else if (v == "false") o.climb.match_hands = false;
-             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not true or false");
-         }},
-        {{"lookahead", "", "arbitration: the moving limb's field offers only the holds fewest moves from the goal, and a limb whose move gains goes first, true or false"},
-         [](const RunOptions& o) { return std::string(o.climb.lookahead ? "true" : "false"); },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             if (v == "true") o.climb.lookahead = true;
-             else if (v == "false") o.climb.lookahead = false;
-             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not true or false");
-         }},
+        bool_param("match_hands", "arbitration: a hand may take the hold the other hand holds (matching), true or false", F(o.climb.match_hands)),
+        bool_param("lookahead", "arbitration: the moving limb's field offers only the holds fewest moves from the goal, and a limb whose move gains goes first, true or false", F(o.climb.lookahead)),
         real_param("foot_above", "m", "arbitration: a foot may take a hold up to this far above the waist (0: only below it)", F(o.climb.foot_above), 0.0, false),
         real_param("guide_step", "m", "arbitration: a guide well this far from the moving tip towards its nearest offered hold, while that is farther (0: none)", F(o.climb.guide_step), 0.0, false),
         real_param("r_grasp", "m", "a tip this close to a hold starts holding it", F(o.climb.metrics.r_grasp), 0.0, true),
@@ -173,13 +172,7 @@ const std::vector<Parameter>& table() {
         real_param("t_grasp_min", "s", "shortest holding interval that counts as a grasp", F(o.climb.metrics.t_grasp_min), 0.0, false),
         int_param("min_support", "", "limbs that must hold once they have (0: no support rule)", F(o.climb.min_support), 0, 32),
         real_param("support_grace", "s", "support below min_support for longer than this ends the run lost_support", F(o.climb.support_grace), 0.0, false),
-        {{"start_on_holds", "", "true: the nominal pose fitted onto start holds (default); false: the nominal pose"},
-         [](const RunOptions& o) { return std::string(o.climb.start_on_holds ? "true" : "false"); },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             if (v == "true") o.climb.start_on_holds = true;
-             else if (v == "false") o.climb.start_on_holds = false;
-             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not true or false");
-         }},
+        bool_param("start_on_holds", "true: the nominal pose fitted onto start holds (default); false: the nominal pose", F(o.climb.start_on_holds)),
         real_param("start_tolerance", "m", "a fitted start tip farther than this from its hold is reported off its hold", F(o.climb.start_tolerance), 0.0, true),
         real_param("plant_tau", "s", "actuator lag of the plant, unknown to the controller (0: none)", F(o.climb.plant_tau), 0.0, false),
         // Disturbances (README "Disturbances"; solver/climb_options.h Disturbances).
