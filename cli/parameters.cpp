@@ -75,6 +75,17 @@ Parameter int_param(const char* name, const char* unit, const char* help, Get fi
             }};
 }
 
+// A probability: a number in [0, 1].
+template <class Get>
+Parameter probability_param(const char* name, const char* help, Get field) {
+    return {{name, "", help}, [field](const RunOptions& o) { return format_number(field(o)); },
+            [field](RunOptions& o, const std::string& n, const std::string& v) {
+                const double d = parse_real(n, v);
+                require(d >= 0 && d <= 1, n, v, "must be in [0, 1]");
+                field(o) = d;
+            }};
+}
+
 // A true/false field.
 template <class Get>
 Parameter bool_param(const char* name, const char* help, Get field) {
@@ -185,22 +196,10 @@ const std::vector<Parameter>& table() {
          }},
         int_param("fail_hold", "", "the hold id that gives way (-1: at fail_time the highest hold held, with grasp the first grasped)", F(o.climb.disturb.fail_hold), -1, 1000000000),
         real_param("fail_time", "s", "when the hold gives way (fail=time)", F(o.climb.disturb.fail_time), 0.0, false),
-        {{"fail_probability", "", "probability that a grasp's hold gives way (fail=random)"},
-         [](const RunOptions& o) { return format_number(o.climb.disturb.fail_probability); },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             const double d = parse_real(n, v);
-             require(d >= 0 && d <= 1, n, v, "must be in [0, 1]");
-             o.climb.disturb.fail_probability = d;
-         }},
+        probability_param("fail_probability", "probability that a grasp's hold gives way (fail=random)", F(o.climb.disturb.fail_probability)),
         real_param("detect_delay", "s", "the controller is told of a hold that gave way or slipped this long after (< 0: never, it measures only)", F(o.climb.disturb.detect_delay), -1e300, false),
         real_param("slip_offset", "m", "a grasped hold slips this far down, the tip with it (0: none)", F(o.climb.disturb.slip_offset), 0.0, false),
-        {{"slip_probability", "", "probability that a grasp's hold slips (once per hold)"},
-         [](const RunOptions& o) { return format_number(o.climb.disturb.slip_probability); },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             const double d = parse_real(n, v);
-             require(d >= 0 && d <= 1, n, v, "must be in [0, 1]");
-             o.climb.disturb.slip_probability = d;
-         }},
+        probability_param("slip_probability", "probability that a grasp's hold slips (once per hold)", F(o.climb.disturb.slip_probability)),
         real_param("noise_std", "rad, m", "Gaussian sensing noise on every measured joint angle and waist coordinate (0: none)", F(o.climb.disturb.noise_std), 0.0, false),
         real_param("measure_delay", "s", "the controller measures the plant's state this long ago (whole updates)", F(o.climb.disturb.measure_delay), 0.0, false),
         real_param("gain_error", "", "the plant's speed gain of each input is 1 + e, e uniform in [-gain_error, gain_error] from the seed", F(o.climb.disturb.gain_error), 0.0, false),
