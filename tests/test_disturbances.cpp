@@ -266,3 +266,22 @@ TEST(Disturbances, RtiStillClimbsTheGridWhenAHoldGivesWayMidClimb) {
     EXPECT_EQ(r.status, "climbed") << r.disturbance << "; best " << r.metrics.best_height;
     EXPECT_TRUE(r.metrics.climbed);
 }
+
+// Holds giving way at random (5% per grasp), the controller told after 0.5 s: the limb
+// whose hold is gone is let go at once (ArbitratedRelease: a limb on a vanished hold
+// holds nothing) and the climb goes on. Before that rule the climb stood still: every
+// other limb waited for it to be back on its hold (README "Disturbances": 8 of 18
+// climbed at 5%, now 18 of 18).
+TEST(Disturbances, RtiClimbsTheGridWhenToldAHoldGaveWay) {
+    ClimbOptions o = quick(60.0);
+    o.dt_ctrl = 0.02;
+    o.record_trace = false;
+    o.disturb.fail = "random";
+    o.disturb.fail_probability = 0.05;
+    o.disturb.detect_delay = 0.5;
+    o.start_perturbation = 0.001;
+    const ClimbResult r = climb::solver::climb(patent10(), grid_wall(), o);
+    ASSERT_NE(first(r, "detected"), nullptr) << r.disturbance;
+    EXPECT_EQ(r.status, "climbed") << r.disturbance << "; best " << r.metrics.best_height;
+    EXPECT_GE(r.metrics.support_min, 2);
+}

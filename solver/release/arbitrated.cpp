@@ -85,6 +85,11 @@ void ArbitratedRelease::update(const LoopState& s, Ocp& ocp) {
     const double t = s.t, waist_y = s.x[m_.nlinks + 1];
     m_.link_points(s.x, points_.data());
     detect_grasp(t, s.tips, waist_y);
+    // A limb whose hold is gone (the controller was told: its mask no longer has the
+    // limb) holds nothing: it is let go at once, from that hold, before any other
+    // choice (left to choose_limb it would wait for itself to be back on its hold).
+    for (int k = 0; flying_ < 0 && k < m_.ntips; ++k)
+        if (own_[k] >= 0 && !((wall_[own_[k]].mask >> k) & 1u)) designate(k, t);
     if (flying_ < 0) choose_limb(t, s.tips, waist_y, s.qh);
     // A moving limb whose field has emptied (the waist moved, a hold was taken)
     // would be pulled by nothing but its speed reward: it settles at once.
@@ -270,13 +275,17 @@ void ArbitratedRelease::choose_limb(double t, const double* tips, double waist_y
     for (int k = 0; k < m_.ntips; ++k)
         if (own_[k] < 0 || distance(k, tips, own_[k]) > o_.metrics.r_grasp) return;
     if (best < 0) return;
-    flying_ = best;
-    left_ = own_[best];
+    designate(best, t);
+}
+
+void ArbitratedRelease::designate(int k, double t) {
+    flying_ = k;
+    left_ = own_[k];
     since_ = t;
     fallback_ = -1;
     fallback_period_ = 0;
-    near_count_[best] = 0;
-    near_hold_[best] = -1;
+    near_count_[k] = 0;
+    near_hold_[k] = -1;
 }
 
 }  // namespace climb::solver

@@ -49,6 +49,7 @@ private:
     void detect_grasp(double t, const double* tips, double waist_y);
     bool has_candidate(int k, double waist_y) const;
     void choose_limb(double t, const double* tips, double waist_y, const double* qh);
+    void designate(int k, double t);
     void place_guide(double t, const double* tips, double waist_y, Ocp& ocp) const;
 };
 
