@@ -12,15 +12,10 @@ using namespace climb::solver::planner;
 
 PlanOptions plan_options(const climb::walls::Wall& wall, const climb_model& m, const std::vector<int>& finish,
                          const climb::solver::ClimbOptions& defaults) {
-    PlanOptions o;
+    // The floor y = 0 (walls/README.md); side edges are off by default.
+    PlanOptions o = rules_of(defaults);
     o.goal_height = wall.goal_height;
     o.start = wall_start_holds(wall, m);
-    o.r_grasp = defaults.metrics.r_grasp;
-    o.reach_fraction = defaults.reach_fraction;
-    o.match_hands = defaults.match_hands;
-    o.foot_above = defaults.foot_above;
-    o.floor_y = defaults.bounds.floor_y;  // the floor y = 0 (walls/README.md); side edges are off by default
-    o.floor_tolerance = defaults.floor_tolerance;
     // The wall's own finish holds (a route's "done when a hand holds a finish hold")
     // unless the caller names others.
     o.finish = finish_hold_indices(wall, finish.empty() ? wall.finish : finish);

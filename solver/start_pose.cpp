@@ -94,13 +94,8 @@ std::vector<double> fit_from_seeds(const climb_model& m, const std::vector<WallH
     };
     std::vector<double> x = fit(std::vector<double>(m.x_nominal, m.x_nominal + m.nx));
     if (worst_residual(m, wall, start, x) <= kOnHold) return x;
-    const int nt = m.ntips, wy = m.nlinks + 1;
-    std::vector<double> seed(m.x_nominal, m.x_nominal + m.nx), tips(2 * nt);
-    m.tips(seed.data(), tips.data());
-    for (int k = 0; k < nt; ++k) {
-        seed[wy - 1] += (wall[start[k]].x - tips[2 * k]) / nt;
-        seed[wy] += (wall[start[k]].y - tips[2 * k + 1]) / nt;
-    }
+    const int wy = m.nlinks + 1;
+    const std::vector<double> seed = nominal_under(m, targets.data());
     for (const double dy : {0.0, -0.2, -0.4, -0.6, -0.8, 0.2, 0.4}) {
         std::vector<double> moved = seed;
         moved[wy] += dy;
@@ -111,6 +106,17 @@ std::vector<double> fit_from_seeds(const climb_model& m, const std::vector<WallH
 }
 
 }  // namespace
+
+std::vector<double> nominal_under(const climb_model& m, const double* targets) {
+    const int nt = m.ntips, wy = m.nlinks + 1;
+    std::vector<double> seed(m.x_nominal, m.x_nominal + m.nx), tips(2 * nt);
+    m.tips(seed.data(), tips.data());
+    for (int k = 0; k < nt; ++k) {
+        seed[wy - 1] += (targets[2 * k] - tips[2 * k]) / nt;
+        seed[wy] += (targets[2 * k + 1] - tips[2 * k + 1]) / nt;
+    }
+    return seed;
+}
 
 StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start_holds,
                          bool on_holds, const WallBounds& bounds, double lift) {

@@ -30,6 +30,10 @@ struct StartPose {
 // outweighs a tip off its hold by far.
 inline constexpr double start_lift_weight = 1e4;
 
+// The nominal pose moved so that its tips' centroid is the centroid of `targets`
+// (2 ntips: x0 y0 x1 y1 ...): a seed for a fit or an IK onto holds far from it.
+std::vector<double> nominal_under(const climb_model& m, const double* targets);
+
 StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start_holds,
                          bool on_holds, const WallBounds& bounds = {}, double lift = 0.0);
 

@@ -88,11 +88,9 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
             r.solve_seconds[i] = std::min(r.solve_seconds[i], again.solve_seconds[i]);
     }
     r.solve_time = solve_time_stats(r.solve_seconds, dt);
-    int over_dt = 0, over_half = 0;
-    for (double t : r.solve_seconds) {
-        over_dt += t > dt;
-        over_half += t > dt / 2;
-    }
+    const int over_dt = r.solve_time.deadline_misses;
+    int over_half = 0;
+    for (double t : r.solve_seconds) over_half += t > dt / 2;
     const std::string label = s.solver == "nlopt" ? "nlopt/" + (s.algorithm.empty() ? oo.nlopt.algorithm : s.algorithm)
                                                   : s.solver;
     return {label, s.integrator == Integrator::Discrete ? "discrete" : "cvodes", to_string(s.warm_start), m.name,

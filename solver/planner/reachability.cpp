@@ -231,12 +231,7 @@ bool Search::start_pose(const std::vector<int>& holds, std::vector<double>& x) {
     std::vector<double> fitted = x;
     if (ik_.solve(targets_.data(), weights_.data(), fitted)) return x = fitted, true;
     // The nominal pose translated so that its tips' centroid sits on the holds'.
-    std::vector<double> seed(m_.x_nominal, m_.x_nominal + m_.nx), tips(2 * nt_);
-    m_.tips(seed.data(), tips.data());
-    for (int k = 0; k < nt_; ++k) {
-        seed[wy_ - 1] += (targets_[2 * k] - tips[2 * k]) / nt_;
-        seed[wy_] += (targets_[2 * k + 1] - tips[2 * k + 1]) / nt_;
-    }
+    std::vector<double> seed = nominal_under(m_, targets_.data());
     if (ik_.solve(targets_.data(), weights_.data(), seed)) return x = seed, true;
     // That seed raised or lowered: the IK from one seed is local, and a start low
     // on the wall (MoonBoard starts at 0.57 m with the feet on the floor) needs the
@@ -420,6 +415,17 @@ PlanResult Search::run() {
 }
 
 }  // namespace
+
+PlanOptions rules_of(const ClimbOptions& o) {
+    PlanOptions p;
+    p.r_grasp = o.metrics.r_grasp;
+    p.reach_fraction = o.reach_fraction;
+    p.match_hands = o.match_hands;
+    p.foot_above = o.foot_above;
+    p.floor_y = o.bounds.floor_y;
+    p.floor_tolerance = o.floor_tolerance;
+    return p;
+}
 
 std::vector<std::vector<int>> moves_to_goal(const climb_model& m, const std::vector<WallHold>& wall, const PlanOptions& o) {
     return Search(m, wall, o).distances();

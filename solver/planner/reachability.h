@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "climbmpc/model.h"
+#include "solver/climb_options.h"
 #include "solver/wall_holds.h"
 
 namespace climb::solver::planner {
@@ -51,6 +52,10 @@ struct PlanResult {
     int moves_checked = 0;          // moves whose IK ran (the rest were never the best open one)
     int stances = 0;                // distinct stances the rules allow that the search met
 };
+
+// The rules a run climbs by (ClimbOptions: r_grasp, reach_fraction, match_hands,
+// foot_above, the floor) as the planner's options; goal, start and finish are the caller's.
+PlanOptions rules_of(const ClimbOptions& o);
 
 // Per limb (tip order), per hold: the fewest moves that limb alone needs from that
 // hold to a goal hold (a finish hold for a hand; for the waist goal one high enough),

@@ -42,13 +42,9 @@ ArbitratedRelease::ArbitratedRelease(const climb_model& m, const std::vector<Wal
         root_link_[k] = m.link_parent[link];  // -1: the limb hangs off the waist
     }
     if (o.lookahead) {
-        planner::PlanOptions po;
+        planner::PlanOptions po = planner::rules_of(o);
         po.goal_height = o.goal_height;
         po.finish = o.finish_holds;
-        po.r_grasp = o.metrics.r_grasp;
-        po.reach_fraction = o.reach_fraction;
-        po.match_hands = o.match_hands;
-        po.foot_above = o.foot_above;
         score_ = planner::moves_to_goal(m, wall, po);
     }
 }
@@ -62,10 +58,11 @@ int ArbitratedRelease::best_score(int k, int left, double waist_y) const {
     return best;
 }
 
-// A candidate, and with lookahead one of the best-scored.
+// A candidate of the moving limb, and with lookahead one of the best-scored
+// (flying_best_: best_score once per update, not once per hold).
 bool ArbitratedRelease::best_candidate(int k, int j, int left, double waist_y) const {
     if (!candidate(k, j, left, waist_y)) return false;
-    return score_.empty() || score_[k][j] <= best_score(k, left, waist_y);
+    return score_.empty() || score_[k][j] <= flying_best_;
 }
 
 // Each limb starts attached to the hold nearest its tip.
@@ -95,6 +92,7 @@ void ArbitratedRelease::update(const LoopState& s, Ocp& ocp) {
     // would be pulled by nothing but its speed reward: it settles at once.
     if (flying_ >= 0 && t - since_ < o_.regrasp_timeout && !has_candidate(flying_, waist_y))
         since_ = t - o_.regrasp_timeout;
+    if (!score_.empty() && flying_ >= 0) flying_best_ = best_score(flying_, left_, waist_y);
     for (std::size_t j = 0; j < wall_.size(); ++j) {
         unsigned mask = 0;
         for (int k = 0; k < m_.ntips; ++k)

@@ -38,6 +38,7 @@ private:
     std::vector<double> reach_;    // per limb: length of its chain
     std::vector<double> points_;   // link_points of the current state
     std::vector<std::vector<int>> score_;  // lookahead: per limb, per hold, moves to the goal
+    int flying_best_ = 0;          // lookahead: this update's best score of the moving limb's candidates
     bool best_candidate(int k, int j, int left, double waist_y) const;
     int best_score(int k, int left, double waist_y) const;
 
