@@ -112,6 +112,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
 
     Plant plant(m, PlantOptions{o.plant_tau});
     plant.reset(x.data());
+    Ocp solve_ocp = ocp;  // what each update solves: `ocp` with the holds no mask admits left out
 
     ClimbResult r;
     r.solver_version = solver->version();
@@ -199,7 +200,8 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
         rule->update({t, measured->data(), measured_tips, qh.data()}, ocp);
 
         seed_qh(*measured);
-        const SolveStats st = solver->solve(ocp, measured->data());
+        copy_admitted_holds(ocp, solve_ocp);
+        const SolveStats st = solver->solve(solve_ocp, measured->data());
         ++r.updates;
         iterations += st.iterations;
         r.final_cost = st.cost;

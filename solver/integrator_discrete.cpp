@@ -56,22 +56,35 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
         out.cost += weight[i] * l;
         if (kinematic) {
             // x(tau) = x + tau u: S = [[I, tau I], [0, I]], so S'HS and S'g are block
-            // sums, O(nz^2) instead of two dense nz^3 products.
+            // sums, O(nz^2) instead of two dense nz^3 products; plain loops over the
+            // column-major blocks (Eigen's dynamic-size block expressions cost 3x the
+            // arithmetic here), each coefficient computed as the block expression
+            // w (t Hxx + Hxu) etc. would compute it, so the sums are the same.
             const double t = tau[i], w = weight[i];
-            const CMatMap H(H_.data(), nz, nz);
-            MatMap out_H(out.hess.data(), nz, nz);
-            const auto Hxx = H.topLeftCorner(nx, nx);
-            const auto Hxu = H.topRightCorner(nx, nu);
+            const double* H = H_.data();
+            double* oH = out.hess.data();
             if (i == 0) {  // tau = 0: S = I
-                out_H = w * H;
+                for (int j = 0; j < nz * nz; ++j) oH[j] = w * H[j];
                 for (int j = 0; j < nz; ++j) out.grad[j] = w * g_[j];
                 continue;
             }
-            out_H.topLeftCorner(nx, nx) += w * Hxx;
-            out_H.topRightCorner(nx, nu) += w * (t * Hxx + Hxu);
-            out_H.bottomLeftCorner(nu, nx) += w * (t * Hxx + Hxu).transpose();
-            out_H.bottomRightCorner(nu, nu) +=
-                w * (t * t * Hxx + t * (Hxu + Hxu.transpose()) + H.bottomRightCorner(nu, nu));
+            const double tt = t * t;
+            for (int c = 0; c < nx; ++c) {
+                const double* Hxx_c = H + c * nz;             // column c of Hxx
+                const double* Hxu_c = H + (nx + c) * nz;      // column c of Hxu (rows 0..nx)
+                const double* Huu_c = H + (nx + c) * nz + nx;  // column c of Huu
+                double* tl = oH + c * nz;
+                double* tr = oH + (nx + c) * nz;
+                double* br = oH + (nx + c) * nz + nx;
+                for (int r = 0; r < nx; ++r) {
+                    tl[r] += w * Hxx_c[r];
+                    const double v = w * (t * Hxx_c[r] + Hxu_c[r]);  // (t Hxx + Hxu)(r, c)
+                    tr[r] += v;
+                    oH[r * nz + nx + c] += v;  // its transpose: row nx + c, column r
+                    const double hux = H[(nx + r) * nz + c];  // Hxu(c, r)
+                    br[r] += w * (tt * Hxx_c[r] + t * (Hxu_c[r] + hux) + Huu_c[r]);
+                }
+            }
             for (int j = 0; j < nx; ++j) {
                 out.grad[j] += w * g_[j];
                 out.grad[nx + j] += w * (t * g_[j] + g_[nx + j]);

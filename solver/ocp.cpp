@@ -1,5 +1,6 @@
 #include "solver/ocp.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "solver/boundary.h"
@@ -28,6 +29,17 @@ const char* to_string(SolveStatus s) {
         case SolveStatus::NonFinite: return "non_finite";
     }
     return "unknown";
+}
+
+void copy_admitted_holds(const Ocp& in, Ocp& out) {
+    out = in;  // copy-assignment reuses out's capacities: no allocation after the first
+    std::size_t kept = 0;
+    for (std::size_t j = 0; j + CLIMB_HOLD_STRIDE <= out.holds.size(); j += CLIMB_HOLD_STRIDE)
+        if (out.holds[j + 3] != 0.0) {
+            std::copy(&out.holds[j], &out.holds[j] + CLIMB_HOLD_STRIDE, &out.holds[kept]);
+            kept += CLIMB_HOLD_STRIDE;
+        }
+    out.holds.resize(kept);
 }
 
 }  // namespace climb::solver

@@ -35,6 +35,13 @@ struct Ocp {
     double stage_length() const { return horizon / stages; }
 };
 
+// `out` becomes `in` with only the holds some tip's mask admits, in their order.
+// The generated hold sums skip a hold no mask admits, so a solve of `out` is a
+// solve of `in` bit for bit; but the arbitration leaves most holds out of every
+// mask, and the ~130 cost evaluations of an update then do not read them at all.
+// Allocation-free once `out` holds an OCP of `in`'s sizes (the closed loop's copy).
+void copy_admitted_holds(const Ocp& in, Ocp& out);
+
 // An OCP for `model` with the spec's reference settings: |u_i| <= 2, the robot
 // file's joint limits, N = 20 over T = 1 s, parameters zero but sigma = 100 (and
 // the boundary penalty's bounds: floor y = 0, no side edges; its weight is 0, off).

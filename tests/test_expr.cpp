@@ -143,7 +143,7 @@ TEST(HoldSum, MaskSelectsHolds) {
     EXPECT_NEAR(f.eval(f.w, a, b), expect, 1e-15);
 }
 
-TEST(Emitter, FusesAllSumsOfAKernelIntoOneLoopOverTheHolds) {
+TEST(Emitter, ReadsTheHoldsOncePerKernelAndPacksThemPerTip) {
     Field f;
     const std::vector<int> in{f.g.input("x[0]"), f.g.input("x[1]")};
     const std::vector<int> grad = gradient(f.g, f.w, in);
@@ -153,11 +153,19 @@ TEST(Emitter, FusesAllSumsOfAKernelIntoOneLoopOverTheHolds) {
     for (int i = 0; i < 2; ++i) fn.outputs.push_back({"g[" + std::to_string(i) + "]", grad[i]});
     for (int i = 0; i < 4; ++i) fn.outputs.push_back({"H[" + std::to_string(i) + "]", H[i]});
     const std::string c = emit_c_function(f.g, fn);
-    int loops = 0;
-    for (std::size_t at = c.find("for ("); at != std::string::npos; at = c.find("for (", at + 1)) ++loops;
-    EXPECT_EQ(loops, 1) << c;
-    EXPECT_NE(c.find("mask & 1u"), std::string::npos);
-    EXPECT_NE(c.find("mask & 2u"), std::string::npos);
+    auto count = [&](const std::string& what) {
+        int n = 0;
+        for (std::size_t at = c.find(what); at != std::string::npos; at = c.find(what, at + 1)) ++n;
+        return n;
+    };
+    // One pass over the holds (in chunks) for all the sums; per tip a packing by
+    // its mask bit, a branch-free pass over the packed holds and a sum in order.
+    EXPECT_EQ(count("holds + "), 1) << c;
+    EXPECT_EQ(count("for (int j0 = 0; j0 < n_holds;"), 1) << c;
+    EXPECT_NE(c.find("(mask >> 0) & 1u"), std::string::npos) << c;
+    EXPECT_NE(c.find("(mask >> 1) & 1u"), std::string::npos) << c;
+    EXPECT_EQ(count("for (int i = 0; i < r"), 4) << c;  // two tips: a term pass and a sum pass each
+    EXPECT_EQ(count("if ("), 0) << c;
     EXPECT_EQ(c.find("alloc"), std::string::npos);
     EXPECT_NE(c.find("void field_hess(const double *x, const double *holds, int n_holds, double *w, double *g, double *H)"),
               std::string::npos);

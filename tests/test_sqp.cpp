@@ -91,6 +91,36 @@ TEST(SqpClimbing, RepeatedRtiReachesSqpOptimumOnTheReferenceOcp) {
     EXPECT_NEAR(r.cost, s.cost, 1e-8 * std::fabs(s.cost));
 }
 
+// The closed loop solves a copy of the OCP without the holds no mask admits
+// (copy_admitted_holds): the generated sums skip such a hold, so the plans must be
+// the same to the last bit, and the copy must really be shorter.
+TEST(SqpClimbing, AdmittedHoldsAloneGiveTheSamePlanBitForBit) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    Ocp full = climbing_ocp(*m);
+    const int n = full.n_holds();
+    ASSERT_GT(n, 4);
+    for (int j = 0; j < n; j += 3) full.holds[j * CLIMB_HOLD_STRIDE + 3] = 0.0;  // a third admitted by no tip
+    full.holds[1 * CLIMB_HOLD_STRIDE + 3] = 2.0;                                 // one by a single tip
+    Ocp admitted;
+    copy_admitted_holds(full, admitted);
+    EXPECT_EQ(admitted.n_holds(), n - (n + 2) / 3);
+    EXPECT_EQ(admitted.p, full.p);
+    const std::vector<double> x0(m->x_nominal, m->x_nominal + m->nx);
+    for (const char* name : {"rti", "sqp"}) {
+        auto a = make_optimizer(name, *m, full.stages);
+        auto b = make_optimizer(name, *m, full.stages);
+        SolveStats sa, sb;
+        for (int update = 0; update < 3; ++update) {
+            sa = a->solve(full, x0.data());
+            sb = b->solve(admitted, x0.data());
+        }
+        EXPECT_EQ(sa.cost, sb.cost) << name;
+        EXPECT_EQ(sa.iterations, sb.iterations) << name;
+        EXPECT_EQ(a->inputs(), b->inputs()) << name;
+    }
+}
+
 // sqp along closed-loop climbs (dt_ctrl 0.05), over the stretches where it used to
 // stop short of convergence: escapes from holds, where the exact Hessian (taken
 // below a KKT residual of 0.1) is indefinite. Before its inertia correction each

@@ -1,6 +1,7 @@
 #include "emit_c.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <map>
 #include <queue>
@@ -142,28 +143,56 @@ private:
         for (const auto& [kernel_id, reductions] : by_kernel) emit_branch_loop(g_.kernel(kernel_id), reductions);
     }
 
-    // One branch per reduction on its mask bit. (A branch-free form with the
-    // reductions as lanes of an inner loop was measured slower: GCC 12 does not
-    // vectorise it, and it pays for every tip a mask excludes.)
+    // Holds in chunks of kChunk; per chunk, each reduction (tip) packs the holds its
+    // mask bit admits, computes every term of the packed holds in one branch-free
+    // loop the compiler vectorises (no loop-carried dependence: each term lands in
+    // its own slot), then adds the terms in hold order. The sums are the scalar
+    // loop's bit for bit, whatever the vector width; a tip pays only for the holds
+    // its mask admits. (A branch per hold was not vectorised; lanes over the tips,
+    // branch-free, paid for every excluded tip and were not vectorised either.)
     void emit_branch_loop(const HoldKernel& k, const std::map<int, std::vector<int>>& reductions) {
         for (const auto& entry : reductions)
             for (int id : entry.second) {
                 var_[id] = "t" + std::to_string(id);
                 out_ << "    double " << var_[id] << " = 0.0;\n";
             }
-        out_ << "    for (int j = 0; j < n_holds; ++j) { /* " << k.name << " */\n"
-             << "        const double *hold = holds + " << kHoldStride << " * j;\n"
-             << "        const unsigned mask = (unsigned)hold[3];\n";
+        const std::string chunk = std::to_string(kChunk);
+        out_ << "    for (int j0 = 0; j0 < n_holds; j0 += " << chunk << ") { /* " << k.name << " */\n"
+             << "        const int jn = n_holds - j0 < " << chunk << " ? n_holds - j0 : " << chunk << ";\n";
+        for (const auto& entry : reductions) {
+            const std::string r = "r" + std::to_string(entry.first);
+            out_ << "        double " << r << "x[" << chunk << "], " << r << "y[" << chunk << "], " << r << "s["
+                 << chunk << "];\n"
+                 << "        int " << r << "n = 0;\n";
+        }
+        out_ << "        for (int j = 0; j < jn; ++j) {\n"
+             << "            const double *hold = holds + " << kHoldStride << " * (j0 + j);\n"
+             << "            const unsigned mask = (unsigned)hold[3];\n";
+        for (const auto& entry : reductions) {
+            const std::string r = "r" + std::to_string(entry.first);
+            out_ << "            " << r << "x[" << r << "n] = hold[0];\n"
+                 << "            " << r << "y[" << r << "n] = hold[1];\n"
+                 << "            " << r << "s[" << r << "n] = hold[2];\n"
+                 << "            " << r << "n += (mask >> " << g_.reduction(entry.first).mask_bit << ") & 1u;\n";
+        }
+        out_ << "        }\n";
         for (const auto& [red, ids] : reductions) {
-            const HoldReduction& r = g_.reduction(red);
+            const HoldReduction& rd = g_.reduction(red);
+            const std::string r = "r" + std::to_string(red);
             std::vector<std::string> arg_text;
-            for (int a : r.args) arg_text.push_back(term(a));
-            out_ << "        if (mask & " << (1u << r.mask_bit) << "u) {\n";
-            const std::vector<std::string> values =
-                emit_kernel_nodes(k, red, ids, arg_text, "r" + std::to_string(red) + "_");
+            for (int a : rd.args) arg_text.push_back(term(a));
+            out_ << "        {\n";
+            for (int id : ids) out_ << "            double " << r << "o" << id << "[" << chunk << "];\n";
+            out_ << "            for (int i = 0; i < " << r << "n; ++i) {\n";
+            const std::vector<std::string> values = emit_kernel_nodes(
+                k, red, ids, arg_text, r + "_", {r + "x[i]", r + "y[i]", r + "s[i]"}, "                ");
             for (std::size_t i = 0; i < ids.size(); ++i)
-                out_ << "            " << var_[ids[i]] << " += " << values[i] << ";\n";
-            out_ << "        }\n";
+                out_ << "                " << r << "o" << ids[i] << "[i] = " << values[i] << ";\n";
+            out_ << "            }\n"
+                 << "            for (int i = 0; i < " << r << "n; ++i) {\n";
+            for (int id : ids) out_ << "                " << var_[id] << " += " << r << "o" << id << "[i];\n";
+            out_ << "            }\n"
+                 << "        }\n";
         }
         out_ << "    }\n";
     }
@@ -171,12 +200,13 @@ private:
     // The loop body of one reduction: the kernel nodes its sums need, with the
     // kernel's arguments read from `arg_text`. Returns the C text of each sum's term.
     std::vector<std::string> emit_kernel_nodes(const HoldKernel& k, int red, const std::vector<int>& ids,
-                                               const std::vector<std::string>& arg_text, const std::string& prefix) {
+                                               const std::vector<std::string>& arg_text, const std::string& prefix,
+                                               const std::array<std::string, 3>& hold_text, const std::string& indent) {
         std::map<int, std::string> local;  // kernel node -> C text
         for (std::size_t i = 0; i < k.args.size(); ++i) local[k.args[i]] = arg_text[i];
-        local[k.hold_x] = "hold[0]";
-        local[k.hold_y] = "hold[1]";
-        local[k.hold_s] = "hold[2]";
+        local[k.hold_x] = hold_text[0];
+        local[k.hold_y] = hold_text[1];
+        local[k.hold_s] = hold_text[2];
         auto text = [&](int id) -> std::string {
             const Node& n = g_.node(id);
             if (n.op == Op::Const) return c_literal(n.value);
@@ -190,7 +220,7 @@ private:
                 if (n.op == Op::Const || n.op == Op::Input || local.count(id)) continue;
                 if (n.op == Op::HoldSum) throw std::logic_error("emit_c: nested hold sums");
                 const std::string name = prefix + std::to_string(id);
-                out_ << "            const double " << name << " = "
+                out_ << indent << "const double " << name << " = "
                      << expression(n, text(n.a), n.b >= 0 ? text(n.b) : "") << ";\n";
                 local[id] = name;
             }

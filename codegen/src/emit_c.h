@@ -25,6 +25,8 @@ struct CFunction {
 
 // The hold array layout the emitted loops read: x, y, stability, limb mask.
 inline constexpr int kHoldStride = 4;
+// Holds packed per tip at a time by the generated hold sums (a stack buffer each).
+inline constexpr int kChunk = 32;
 
 std::string c_prototype(const CFunction& f);
 std::string emit_c_function(const Graph& g, const CFunction& f);

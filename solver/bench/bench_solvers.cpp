@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
     std::string csv, robot = "patent10";
     double seconds = 60.0, dt = 0.01;
     bool quick = false;
+    std::vector<std::string> only, solvers;
     app.add_option("--csv", csv, "also write the rows to this CSV file");
     app.add_option("--robot", robot, "robot")->capture_default_str();
     app.add_option("--seconds", seconds, "time limit of the whole-climb measurements (s)")->capture_default_str();
@@ -141,7 +142,19 @@ int main(int argc, char** argv) {
     app.add_option("--repetitions", g_repetitions, "runs of each climb; each update's time is its fastest run")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    app.add_option("--only", only,
+                   "measure only these groups: solvers (every optimiser, discrete), cvodes, acados (the anchor's "
+                   "workload), warm (warm starts and predicted Qh), growth; every group when not given")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"solvers", "cvodes", "acados", "warm", "growth"}));
+    app.add_option("--solver", solvers, "in the solvers, cvodes and acados groups, only these optimisers")
+        ->delimiter(',')
+        ->check(CLI::IsMember(optimizer_names()));
     CLI11_PARSE(app, argc, argv);
+    auto picked = [&](const std::string& name) {
+        return solvers.empty() || std::find(solvers.begin(), solvers.end(), name) != solvers.end();
+    };
+    auto wanted = [&](const char* group) { return only.empty() || std::find(only.begin(), only.end(), group) != only.end(); };
     const climb_model* m = climb_model_find(robot.c_str());
     if (!m) {
         std::fprintf(stderr, "climb-bench-solvers: unknown robot '%s'\n", robot.c_str());
@@ -155,7 +168,7 @@ int main(int argc, char** argv) {
     };
     const climb_model* predicted = climb_model_find((robot + "_qhp").c_str());
     const double whole = quick ? 0.5 : seconds;  // until the goal, or the time limit
-    header();
+    if (wanted("solvers") || wanted("cvodes")) header();
     // Every registered optimiser and integrator on the reference scenario, with its own
     // defaults (warm start included), over a whole climb; except:
     //  * nlopt's default SLSQP, ~0.3-1 s per update (its dense subproblem over 240
@@ -163,6 +176,8 @@ int main(int argc, char** argv) {
     //  * the CVODES integrator (Debian's SUNDIALS, tolerances 1e-10, 0.4-5 s per
     //    update): a short stretch, one run.
     for (const std::string& name : optimizer_names()) {
+        if (!wanted("solvers")) break;
+        if (!picked(name)) continue;
         Setup s{name, Integrator::Discrete, default_options(name).warm_start, 20, 70, whole};
         if (name == "nlopt") {
             s.seconds = std::min(whole, 3.0);
@@ -172,17 +187,22 @@ int main(int argc, char** argv) {
         if (name == "nlopt") run(*m, {name, Integrator::Discrete, default_options(name).warm_start, 20, 70, whole, "lbfgs"});
     }
     for (const std::string& name : optimizer_names())
-        run(*m, {name, Integrator::Cvodes, default_options(name).warm_start, 20, 70,
+        if (wanted("cvodes") && picked(name))
+            run(*m, {name, Integrator::Cvodes, default_options(name).warm_start, 20, 70,
                  quick ? 0.02 : (name == "rti" ? 0.3 : 0.1)});
 
+    if (wanted("acados")) {
     std::printf("\nthe acados anchor's workload (../shared/anchors/acados: patent rule, Sm = Smf = 1, 20 s, warm start keep)\n");
     header();
     for (const std::string& name : {std::string("rti"), std::string("sqp")}) {
+        if (!picked(name)) continue;
         Setup s{name, Integrator::Discrete, WarmStart::Keep, 20, 70, quick ? 0.5 : std::min(seconds, 20.0)};
         s.acados_workload = true;
         run(*m, s);
     }
+    }
 
+    if (wanted("warm")) {
     std::printf("\nrti: warm starts (docs/method.md section 7), and Qh predicted as states (%s)\n",
                 predicted ? predicted->name : "no such robot");
     header();
@@ -192,7 +212,9 @@ int main(int argc, char** argv) {
         run(*predicted, {"rti", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
         run(*predicted, {"sqp", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
     }
+    }
 
+    if (wanted("growth")) {
     std::printf("\nrti: growth with the number of stages (70 holds) and of holds (20 stages), first %.0f s\n",
                 std::min(seconds, 10.0));
     header();
@@ -214,6 +236,7 @@ int main(int argc, char** argv) {
     }
     fit(xs, ys, a, b);
     std::printf("  fit: median_ms = %.4f + %.6f * holds\n", a, b);
+    }
 
     if (!csv.empty()) {
         std::ofstream out(csv);
