@@ -15,6 +15,15 @@ option(CLIMB_FUZZ "Build only the libFuzzer targets of the file readers (clang; 
 add_compile_options(-Wall -Wextra)
 if(CLIMB_NATIVE)
   add_compile_options(-O3 -march=native)
+  # Without AVX-512: built with it (GCC 12, Eigen 3.4, on this project's 2-core
+  # machine) rti fails its line search at most updates of the grid climb (297 of 415
+  # before it stops), with it off the climb is the baseline build's. Not understood
+  # yet; AVX2 and FMA stay on.
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-mno-avx512f CLIMB_HAS_MNO_AVX512F)
+  if(CLIMB_HAS_MNO_AVX512F)
+    add_compile_options(-mno-avx512f)
+  endif()
   # GCC 12's AVX-512 intrinsics self-initialise a variable (__Y = __Y, GCC PR 105593):
   # hundreds of false -Wmaybe-uninitialized from inside Eigen's kernels.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

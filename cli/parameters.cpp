@@ -231,6 +231,8 @@ const std::vector<Parameter>& table() {
          }},
         int_param("max_iterations", "", "iterations (nlopt: evaluations) per update, at most", F(o.solver.max_iterations), 1, kMaxIterations),
         real_param("kkt_tolerance", "", "converged below this KKT residual", F(o.solver.kkt_tolerance), 0.0, true),
+        int_param("qp_budget", "", "rti/sqp: Riccati passes per update at most (0: none; -1: 3000 per second of dt_ctrl)",
+                  F(o.solver.sqp.qp_budget), -1, kMaxIterations),
         {{"nlopt_algorithm", "", "nlopt: slsqp, lbfgs or mma"},
          [](const RunOptions& o) { return o.solver.nlopt.algorithm; },
          [](RunOptions& o, const std::string& n, const std::string& v) {

@@ -99,6 +99,8 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     // leaves the reference at once), handed to the closed-loop optimiser.
     OptimizerOptions solver_options = o.optimizer_options ? *o.optimizer_options : default_options(o.optimizer);
     if (solver_options.shift_fraction <= 0) solver_options.shift_fraction = o.dt_ctrl / ocp.stage_length();
+    if (solver_options.sqp.qp_budget == kQpBudgetPerPeriod)
+        solver_options.sqp.qp_budget = std::max(1, static_cast<int>(std::lround(kQpPassesPerSecond * o.dt_ctrl)));
     auto solver = make_optimizer(o.optimizer, m, o.stages, &solver_options);
     // It always predicts with the discrete integrator: a start is a start, and with
     // CVODES a converged solve costs minutes.

@@ -48,6 +48,11 @@ OptimizerOptions default_options(const std::string& name) {
         o.max_iterations = 4;
         o.sqp.on_demand_kkt = 1e-1;
         o.kkt_tolerance = 1e-8;
+        // A Riccati budget in proportion to the control period (the closed loop sets
+        // it: kQpPassesPerSecond * dt_ctrl, 30 at 0.01 s, about 3 ms with the
+        // linearisations on this machine): escapes took up to 4 iterations and 140
+        // passes, 10-14 ms, at dt_ctrl 0.01.
+        o.sqp.qp_budget = kQpBudgetPerPeriod;
     } else if (name == "sqp") {
         // The tip-space Hessian omits the speed term's curvature, so on its own SQP
         // converges only linearly (about x0.75 per iteration on the reference OCP);

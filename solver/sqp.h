@@ -105,6 +105,11 @@ public:
                 st.status = SolveStatus::IterationLimit;
                 break;
             }
+            if (it >= options_.sqp.min_iterations && options_.sqp.qp_budget > 0 &&  // < 0: not set by a closed loop, off
+                st.qp_iterations >= options_.sqp.qp_budget) {
+                st.status = SolveStatus::IterationLimit;
+                break;
+            }
             SolveStatus failure = SolveStatus::Converged;
             bool stepped = step(ocp, cost, st, failure);
             if (!stepped && switches && hessian_ == Hessian::Exact) {
@@ -273,6 +278,12 @@ private:
         P.kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && NX == NU;
         P.h = ocp.stage_length();
         const VecX dx0 = x0_ - Eigen::Map<const VecX>(X_.data());
+        if (options_.sqp.qp_budget > 0) {
+            // What is left of the update's budget after the active set's passes (the
+            // unconstrained one and the warm-started ones), at least a few steps.
+            const int left = options_.sqp.qp_budget - st.qp_iterations - 1 - std::max(qp_.options.active_set_passes, 0);
+            qp_.options.max_iterations = std::clamp(left, kMinInteriorPoint, BoxQpOptions{}.max_iterations);
+        }
         if (hessian_ == Hessian::Exact) return solve_qp_inertia_corrected(dx0, cost, st);
         // The tip-space Hessian is PSD with 2 Su on the input diagonal: regularise only
         // if the QP still needs it.
@@ -317,6 +328,7 @@ private:
             if (delta > kDeltaMax) return false;
         }
     }
+    static constexpr int kMinInteriorPoint = 3;  // interior-point iterations a QP always has under a budget
     static constexpr double kDeltaFirst = 1e-4, kDeltaMin = 1e-8, kDeltaMax = 1e4;
     static constexpr double kRounding = 1e-12;  // relative rounding of the cost
 

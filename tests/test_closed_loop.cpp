@@ -10,6 +10,7 @@
 #include <string>
 
 #include "climbmpc/model.h"
+#include "solver/box_qp.h"
 #include "solver/closed_loop.h"
 #include "solver/limbs.h"
 #include "solver/metrics.h"
@@ -109,6 +110,38 @@ TEST(ClosedLoop, LaggingPlantStillClimbsHoldByHold) {
     EXPECT_GE(r.metrics.share_support_ge3, 0.85);
     EXPECT_GE(r.metrics.support_min, 2);
     EXPECT_EQ(r.metrics.downward_regrasps, 0);
+}
+
+// rti's Riccati budget bounds its worst update by work, not by a clock (the same
+// climb whatever the machine): at dt_ctrl 0.01 it is 30 passes, and no update may
+// exceed it by more than the last QP's active-set passes and minimal interior point.
+// Without it escapes took 4 SQP iterations and over 100 passes. Either way the grid
+// is climbed hold by hold.
+TEST(ClosedLoop, RtisRiccatiBudgetBoundsEveryUpdate) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    const int budget = static_cast<int>(kQpPassesPerSecond * 0.01);
+    const int slack = 1 + BoxQpOptions{}.active_set_passes + 3;  // the last QP's passes
+    auto worst = [&](int qp_budget, ClimbResult& r) {
+        ClimbOptions o;
+        o.dt_ctrl = 0.01;
+        o.record_trace = true;
+        OptimizerOptions solver = default_options("rti");
+        if (qp_budget >= 0) solver.sqp.qp_budget = qp_budget;
+        o.optimizer_options = solver;
+        r = climb::solver::climb(*m, grid_wall(), o);
+        int most = 0;
+        for (const ClimbTraceRow& row : r.trace) most = std::max(most, row.qp_iterations);
+        return most;
+    };
+    ClimbResult bounded, unbounded;
+    EXPECT_LE(worst(-1, bounded), budget + slack);
+    EXPECT_GT(worst(0, unbounded), budget + slack) << "the climb no longer needs the budget: find a harder one";
+    for (const ClimbResult* r : {&bounded, &unbounded}) {
+        EXPECT_TRUE(r->metrics.climbed) << "best height " << r->metrics.best_height;
+        EXPECT_GE(r->metrics.support_min, 2);
+        EXPECT_EQ(r->metrics.downward_regrasps, 0);
+    }
 }
 
 // A climb needs support. On a MoonBoard route (holds 0.4-0.8 m apart) the patent's
