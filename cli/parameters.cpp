@@ -16,6 +16,7 @@ namespace climb::cli {
 
 using climb::solver::ClimbOptions;
 using climb::solver::Hessian;
+using climb::solver::Quadrature;
 using climb::solver::OptimizerOptions;
 
 using climb::solver::WarmStart;
@@ -220,6 +221,14 @@ const std::vector<Parameter>& table() {
              if (v == "tip_space") o.climb.hessian = Hessian::TipSpace;
              else if (v == "exact") o.climb.hessian = Hessian::Exact;
              else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not tip_space or exact");
+         }},
+        {{"quadrature", "", "discrete integrator's rule for the stage cost: simpson, gauss2 or rectangle (acados' h l(x_k, u_k))"},
+         [](const RunOptions& o) { return std::string(climb::solver::to_string(o.climb.quadrature)); },
+         [](RunOptions& o, const std::string& n, const std::string& v) {
+             if (v == "simpson") o.climb.quadrature = Quadrature::Simpson;
+             else if (v == "gauss2") o.climb.quadrature = Quadrature::Gauss2;
+             else if (v == "rectangle") o.climb.quadrature = Quadrature::Rectangle;
+             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not simpson, gauss2 or rectangle");
          }},
         {{"warm_start", "", "warm start: keep, shift or fractional"},
          [](const RunOptions& o) { return std::string(climb::solver::to_string(o.solver.warm_start)); },

@@ -553,7 +553,7 @@ private:
         for (int k = 0; k < N_; ++k)
             for (int i = 0; i < NU; ++i) Uin_[k * NU + i] = input(i, Th_[k * NU + i]);
         std::copy(x0, x0 + NX, Xpc_.begin());
-        const StageData data{&m_, ocp.p.data(), ocp.holds.data(), ocp.n_holds(), h};
+        const StageData data{&m_, ocp.p.data(), ocp.holds.data(), ocp.n_holds(), h, ocp.quadrature};
         constexpr int NZ = NX + NU;
         const double rho = o_.cgmres.limit_weight, rv = o_.cgmres.dummy_weight;
         auto penalty_curvature = [&](const double* x, MatX& Q) {
@@ -630,7 +630,7 @@ private:
         const bool kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && NX == NU;
         std::copy(x0, x0 + NX, X_.begin());
         double J = 0.0;
-        const StageData data{&m_, p, holds, nh, h};
+        const StageData data{&m_, p, holds, nh, h, ocp.quadrature};
         constexpr int NZ = NX + NU;
         for (int k = 0; k < N_; ++k) {
             const double* u = U + k * NU;

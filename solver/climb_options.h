@@ -87,6 +87,7 @@ struct ClimbOptions {
     double u_bound = 2.0;
     Hessian hessian = Hessian::TipSpace;
     Integrator integrator = Integrator::Discrete;
+    Quadrature quadrature = Quadrature::Simpson;  // the discrete integrator's rule for the stage cost
     // Weights: docs/method.md §7's tuned values for the random wall (Sm = Smf = 3),
     // which under this arbitration climb both reference walls (the grid's Sm = 1
     // loses support on random60 in some seeds). Sm and Smf weigh every limb's

@@ -48,6 +48,7 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
     ocp.horizon = o.horizon;
     ocp.hessian = o.hessian;
     ocp.integrator = o.integrator;
+    ocp.quadrature = o.quadrature;
     ocp.u_lower.assign(nu, -o.u_bound);
     ocp.u_upper.assign(nu, o.u_bound);
     ocp.p[m.p_sigma] = o.sigma;

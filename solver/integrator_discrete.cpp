@@ -1,6 +1,8 @@
 #include "solver/integrator_discrete.h"
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 
 namespace climb::solver {
 
@@ -20,15 +22,47 @@ DiscreteIntegrator::DiscreteIntegrator(const climb_model& m)
       S_((m.nx + m.nu) * (m.nx + m.nu)),
       HS_((m.nx + m.nu) * (m.nx + m.nu)) {}
 
+const char* to_string(Quadrature q) {
+    switch (q) {
+        case Quadrature::Simpson: return "simpson";
+        case Quadrature::Gauss2: return "gauss2";
+        case Quadrature::Rectangle: return "rectangle";
+    }
+    return "unknown";
+}
+
 void DiscreteIntegrator::stage(const StageData& d, const double* x, const double* u, Hessian kind,
                                bool derivatives, StageResult& out) {
     const int nx = m_.nx, nu = m_.nu, nz = nx + nu;
-    const double tau[3] = {0.0, 0.5 * d.h, d.h};
-    const double weight[3] = {d.h / 6, 4 * d.h / 6, d.h / 6};
+    // The quadrature's nodes in the stage and weights.
+    double tau[3], weight[3];
+    int nodes = 0;
+    switch (d.quadrature) {
+        case Quadrature::Simpson:
+            nodes = 3;
+            tau[0] = 0.0, tau[1] = 0.5 * d.h, tau[2] = d.h;
+            weight[0] = d.h / 6, weight[1] = 4 * d.h / 6, weight[2] = d.h / 6;
+            break;
+        case Quadrature::Gauss2: {
+            const double offset = 0.5 / std::sqrt(3.0);
+            nodes = 2;
+            tau[0] = (0.5 - offset) * d.h, tau[1] = (0.5 + offset) * d.h;
+            weight[0] = weight[1] = 0.5 * d.h;
+            break;
+        }
+        case Quadrature::Rectangle:
+            nodes = 1;
+            tau[0] = 0.0;
+            weight[0] = d.h;
+            break;
+    }
+    // The stage's end state and sensitivities come from the last node when it is
+    // at the end (Simpson), else from a step of their own.
+    const bool end_is_a_node = tau[nodes - 1] == d.h;
     out.cost = 0.0;
     const bool kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && nu == nx;
-    // (The kinematic path writes its first Simpson point instead of adding it.)
-    if (derivatives && !kinematic) {
+    // (The kinematic path writes its first node instead of adding it, when that node is at tau = 0.)
+    if (derivatives && (!kinematic || tau[0] != 0.0)) {
         std::fill(out.grad.begin(), out.grad.end(), 0.0);
         std::fill(out.hess.begin(), out.hess.end(), 0.0);
     }
@@ -38,9 +72,11 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
         S.setZero();
         S.bottomRightCorner(nu, nu).setIdentity();
     }
-    for (int i = 0; i < 3; ++i) {
+    if (derivatives && !end_is_a_node) m_.step_sens(x, u, d.h, out.x_next.data(), out.A.data(), out.B.data());
+    for (int i = 0; i < nodes; ++i) {
+        const bool last = i == nodes - 1 && end_is_a_node;
         if (!derivatives) {
-            if (i == 0) std::copy(x, x + nx, x_.begin());
+            if (tau[i] == 0.0) std::copy(x, x + nx, x_.begin());
             else m_.step(x, u, tau[i], x_.data());
             double l;
             m_.stage_cost(x_.data(), u, d.p, d.holds, d.n_holds, &l);
@@ -63,9 +99,14 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
             const double t = tau[i], w = weight[i];
             const double* H = H_.data();
             double* oH = out.hess.data();
-            if (i == 0) {  // tau = 0: S = I
+            if (t == 0.0) {  // S = I (the first node: written, not added)
                 for (int j = 0; j < nz * nz; ++j) oH[j] = w * H[j];
                 for (int j = 0; j < nz; ++j) out.grad[j] = w * g_[j];
+                if (last) {  // a one-node rule whose node is the end: not one of ours
+                    std::copy(x_.begin(), x_.end(), out.x_next.begin());
+                    std::copy(A_.begin(), A_.end(), out.A.begin());
+                    std::copy(B_.begin(), B_.end(), out.B.begin());
+                }
                 continue;
             }
             const double tt = t * t;
@@ -89,7 +130,7 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
                 out.grad[j] += w * g_[j];
                 out.grad[nx + j] += w * (t * g_[j] + g_[nx + j]);
             }
-            if (i == 2) {
+            if (last) {
                 std::copy(x_.begin(), x_.end(), out.x_next.begin());
                 std::copy(A_.begin(), A_.end(), out.A.begin());
                 std::copy(B_.begin(), B_.end(), out.B.begin());
@@ -103,7 +144,7 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
         HS.noalias() = H * S;
         MatMap(out.hess.data(), nz, nz).noalias() += weight[i] * S.transpose() * HS;
         VecMap(out.grad.data(), nz).noalias() += weight[i] * S.transpose() * Eigen::Map<const Eigen::VectorXd>(g_.data(), nz);
-        if (i == 2) {
+        if (last) {
             std::copy(x_.begin(), x_.end(), out.x_next.begin());
             std::copy(A_.begin(), A_.end(), out.A.begin());
             std::copy(B_.begin(), B_.end(), out.B.begin());

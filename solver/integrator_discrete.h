@@ -1,7 +1,9 @@
 // The `discrete` prediction integrator: the generated fixed-step scheme for the
-// state map (exact for xdot = u), and Simpson's rule in time for the stage
-// cost integral, at t = 0, h/2, h. Each node's cost, gradient and Hessian are
-// chained to z = [x; u] through the state sensitivities at that node.
+// state map (exact for xdot = u), and a quadrature rule in time for the stage
+// cost integral (StageData::quadrature): Simpson's at t = 0, h/2, h by default,
+// two-point Gauss-Legendre, or the rectangle rule at t = 0. Each node's cost,
+// gradient and Hessian are chained to z = [x; u] through the state
+// sensitivities at that node.
 #pragma once
 
 #include <vector>

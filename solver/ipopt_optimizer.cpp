@@ -117,7 +117,7 @@ public:
 
     void begin(const Ocp& o, const double* x0) {
         ocp = &o;
-        data_ = StageData{&m_, o.p.data(), o.holds.data(), o.n_holds(), o.stage_length()};
+        data_ = o.stage_data();
         std::copy(x0, x0 + nx_, x0_.begin());
         values_valid_ = derivatives_valid_ = false;
         finalized = false;

@@ -29,7 +29,7 @@ SingleShooting::SingleShooting(const climb_model& m, int stages)
 
 double SingleShooting::evaluate(const Ocp& ocp, const double* x0, const double* U, bool derivatives,
                                 double penalty) {
-    const StageData d{&m_, ocp.p.data(), ocp.holds.data(), ocp.n_holds(), ocp.stage_length()};
+    const StageData d = ocp.stage_data();
     // Value and gradient are the same with either Hessian. The Hessian itself is not
     // used, but the integrators compute it with every gradient (they have no
     // gradient-only path): about half of an evaluation's time.

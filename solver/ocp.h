@@ -30,9 +30,13 @@ struct Ocp {
     std::vector<double> x_lower, x_upper;  // nx; +-infinity where unbounded
     Hessian hessian = Hessian::TipSpace;
     Integrator integrator = Integrator::Discrete;
+    Quadrature quadrature = Quadrature::Simpson;  // the discrete integrator's rule for the cost integral
 
     int n_holds() const { return static_cast<int>(holds.size()) / CLIMB_HOLD_STRIDE; }
     double stage_length() const { return horizon / stages; }
+    StageData stage_data() const {
+        return StageData{model, p.data(), holds.data(), n_holds(), stage_length(), quadrature};
+    }
 };
 
 // `out` becomes `in` with only the holds some tip's mask admits, in their order.

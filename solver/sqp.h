@@ -74,7 +74,7 @@ public:
         else if (options_.warm_start == WarmStart::Shift) shift(ocp, 1.0);
         else if (options_.warm_start == WarmStart::Fractional && options_.shift_fraction > 0)
             shift(ocp, std::min(options_.shift_fraction, 1.0));
-        data_ = StageData{&m_, ocp.p.data(), ocp.holds.data(), ocp.n_holds(), ocp.stage_length()};
+        data_ = ocp.stage_data();
         x0_ = Eigen::Map<const VecX>(x0);
 
         hessian_ = ocp.hessian;

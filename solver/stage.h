@@ -12,6 +12,13 @@
 
 namespace climb::solver {
 
+// The discrete integrator's rule for a stage's cost integral (the state map is
+// the generated scheme either way). Simpson and two-point Gauss-Legendre are both
+// exact for cubics in time; the rectangle rule h l(x_k, u_k) is what acados'
+// discrete cost evaluates (../shared/anchors/acados), one node per stage.
+enum class Quadrature { Simpson, Gauss2, Rectangle };
+const char* to_string(Quadrature q);
+
 // What the cost of a stage depends on besides (x, u): parameters and holds.
 struct StageData {
     const climb_model* model = nullptr;
@@ -19,6 +26,7 @@ struct StageData {
     const double* holds = nullptr;  // n_holds * CLIMB_HOLD_STRIDE
     int n_holds = 0;
     double h = 0.0;                 // stage length (s)
+    Quadrature quadrature = Quadrature::Simpson;  // the discrete integrator's (CVODES integrates the cost itself)
 };
 
 enum class Hessian { TipSpace, Exact };

@@ -39,6 +39,7 @@ struct Row {
     bool climbed;
     int over_dt, over_half_dt;  // updates slower than dt_ctrl, than dt_ctrl / 2 (missed deadlines)
     std::string workload;       // "default" or "acados" (the acados anchor's: patent rule, Sm = Smf = 1, 20 s)
+    std::string quadrature;     // the discrete integrator's cost rule
 };
 
 struct Setup {
@@ -50,6 +51,7 @@ struct Setup {
     std::string algorithm;   // nlopt: "slsqp" (its default), "lbfgs", "mma"; empty: the default
     int repetitions;         // 0: --repetitions
     bool acados_workload = false;  // ../shared/anchors/acados: the patent's rule, Sm = Smf = 1
+    Quadrature quadrature = Quadrature::Simpson;
     Setup(std::string solver_, Integrator integrator_, WarmStart warm_start_, int stages_, int holds_,
           double seconds_, std::string algorithm_ = "", int repetitions_ = 0)
         : solver(std::move(solver_)), integrator(integrator_), warm_start(warm_start_), stages(stages_),
@@ -66,6 +68,7 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
     if (!s.algorithm.empty()) oo.nlopt.algorithm = s.algorithm;
     o.optimizer_options = oo;
     o.integrator = s.integrator;
+    o.quadrature = s.quadrature;
     o.stages = s.stages;
     o.dt_ctrl = dt;
     o.time_limit = s.seconds;
@@ -95,20 +98,21 @@ Row measure(const climb_model& m, const Setup& s, double dt) {
                                                   : s.solver;
     return {label, s.integrator == Integrator::Discrete ? "discrete" : "cvodes", to_string(s.warm_start), m.name,
             s.stages, s.holds, r.solve_time.median, r.solve_time.p95, r.solve_time.max, r.mean_iterations, r.updates,
-            r.solver_failures, r.metrics.climbed, over_dt, over_half, s.acados_workload ? "acados" : "default"};
+            r.solver_failures, r.metrics.climbed, over_dt, over_half, s.acados_workload ? "acados" : "default",
+            to_string(s.quadrature)};
 }
 
 void header() {
-    std::printf("%-12s %-9s %-10s %-13s %6s %6s %10s %10s %10s %7s %8s %8s %7s %6s %6s %s\n", "solver", "integr.", "warm",
+    std::printf("%-12s %-9s %-10s %-13s %6s %6s %10s %10s %10s %7s %8s %8s %7s %6s %6s %-8s %s\n", "solver", "integr.", "warm",
                 "robot", "stages", "holds", "median_ms", "p95_ms", "max_ms", "iters", "updates", "failures", "climbed",
-                ">dt", ">dt/2", "workload");
+                ">dt", ">dt/2", "workload", "quadrature");
 }
 
 void print(const Row& r) {
-    std::printf("%-12s %-9s %-10s %-13s %6d %6d %10.3f %10.3f %10.3f %7.2f %8d %8d %7s %6d %6d %s\n", r.solver.c_str(),
+    std::printf("%-12s %-9s %-10s %-13s %6d %6d %10.3f %10.3f %10.3f %7.2f %8d %8d %7s %6d %6d %-8s %s\n", r.solver.c_str(),
                 r.integrator.c_str(), r.warm_start.c_str(), r.robot.c_str(), r.stages, r.holds, r.median_ms, r.p95_ms,
                 r.max_ms, r.iterations, r.updates, r.failures, r.climbed ? "yes" : "no", r.over_dt, r.over_half_dt,
-                r.workload.c_str());
+                r.workload.c_str(), r.quadrature.c_str());
     std::fflush(stdout);
 }
 
@@ -144,9 +148,9 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.add_option("--only", only,
                    "measure only these groups: solvers (every optimiser, discrete), cvodes, acados (the anchor's "
-                   "workload), warm (warm starts and predicted Qh), growth; every group when not given")
+                   "workload), quadrature (rti's default climb by each cost rule), warm (warm starts and predicted Qh), growth; every group when not given")
         ->delimiter(',')
-        ->check(CLI::IsMember({"solvers", "cvodes", "acados", "warm", "growth"}));
+        ->check(CLI::IsMember({"solvers", "cvodes", "acados", "quadrature", "warm", "growth"}));
     app.add_option("--solver", solvers, "in the solvers, cvodes and acados groups, only these optimisers")
         ->delimiter(',')
         ->check(CLI::IsMember(optimizer_names()));
@@ -196,10 +200,24 @@ int main(int argc, char** argv) {
     header();
     for (const std::string& name : {std::string("rti"), std::string("sqp")}) {
         if (!picked(name)) continue;
-        Setup s{name, Integrator::Discrete, WarmStart::Keep, 20, 70, quick ? 0.5 : std::min(seconds, 20.0)};
-        s.acados_workload = true;
-        run(*m, s);
+        // Simpson (ours: 3 cost nodes per stage) and the rectangle rule (acados': 1).
+        for (Quadrature q : {Quadrature::Simpson, Quadrature::Rectangle}) {
+            Setup s{name, Integrator::Discrete, WarmStart::Keep, 20, 70, quick ? 0.5 : std::min(seconds, 20.0)};
+            s.acados_workload = true;
+            s.quadrature = q;
+            run(*m, s);
+        }
     }
+    }
+
+    if (wanted("quadrature")) {
+        std::printf("\nrti: the default climb with each rule for the stage cost integral\n");
+        header();
+        for (Quadrature q : {Quadrature::Simpson, Quadrature::Gauss2, Quadrature::Rectangle}) {
+            Setup s{"rti", Integrator::Discrete, WarmStart::Keep, 20, 70, whole};
+            s.quadrature = q;
+            run(*m, s);
+        }
     }
 
     if (wanted("warm")) {
@@ -241,12 +259,12 @@ int main(int argc, char** argv) {
     if (!csv.empty()) {
         std::ofstream out(csv);
         out << "solver,integrator,stages,holds,median_ms,p95_ms,max_ms,iterations,warm_start,robot,updates,failures,climbed,"
-               "over_dt,over_half_dt,workload\n";
+               "over_dt,over_half_dt,workload,quadrature\n";
         for (const Row& r : rows)
             out << r.solver << ',' << r.integrator << ',' << r.stages << ',' << r.holds << ',' << r.median_ms << ','
                 << r.p95_ms << ',' << r.max_ms << ',' << r.iterations << ',' << r.warm_start << ',' << r.robot << ','
                 << r.updates << ',' << r.failures << ',' << (r.climbed ? "true" : "false") << ',' << r.over_dt << ','
-                << r.over_half_dt << ',' << r.workload << '\n';
+                << r.over_half_dt << ',' << r.workload << ',' << r.quadrature << '\n';
         if (!out) {
             std::fprintf(stderr, "climb-bench-solvers: cannot write %s\n", csv.c_str());
             return 2;
