@@ -87,7 +87,12 @@ struct ClimbOptions {
     double u_bound = 2.0;
     Hessian hessian = Hessian::TipSpace;
     Integrator integrator = Integrator::Discrete;
-    Quadrature quadrature = Quadrature::Simpson;  // the discrete integrator's rule for the stage cost
+    // The discrete integrator's rule for the stage cost: acados' rectangle rule
+    // h l(x_k, u_k) by default. Measured over the default sweep against Simpson's
+    // (3 nodes a stage): every wall climbed that Simpson climbs but random60 under
+    // the patent rule (lost support; 1 of 3 seeds climbs it at 0.01 s either way),
+    // traverse and crux/cgmres climbed besides, rti's update 0.46x the instructions.
+    Quadrature quadrature = Quadrature::Rectangle;
     // Weights: docs/method.md §7's tuned values for the random wall (Sm = Smf = 3),
     // which under this arbitration climb both reference walls (the grid's Sm = 1
     // loses support on random60 in some seeds). Sm and Smf weigh every limb's

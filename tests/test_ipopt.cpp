@@ -251,7 +251,10 @@ TEST(IpoptClimbing, ClosedLoopClimbsTheGridWall) {
     ASSERT_NE(m, nullptr);
     ClimbOptions o;
     o.optimizer = "ipopt";
-    o.dt_ctrl = 0.05;
+    // 0.02 s, not 0.05: at dt_ctrl = h the applied input's own stage costs only
+    // l(x_0, u_0) under the rectangle rule (the wells at x_0 are fixed), and ipopt
+    // then re-grasps one hold lower once (Simpson's rule: none; at 0.02 s: none).
+    o.dt_ctrl = 0.02;
     const ClimbResult r = climb::solver::climb(*m, grid_wall(), o);
     EXPECT_EQ(r.solver_failures, 0);
     EXPECT_EQ(r.status, "climbed");

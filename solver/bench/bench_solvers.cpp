@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     std::string csv, robot = "patent10";
     double seconds = 60.0, dt = 0.01;
     bool quick = false;
-    std::vector<std::string> only, solvers;
+    std::vector<std::string> only, solvers, quadratures;
     app.add_option("--csv", csv, "also write the rows to this CSV file");
     app.add_option("--robot", robot, "robot")->capture_default_str();
     app.add_option("--seconds", seconds, "time limit of the whole-climb measurements (s)")->capture_default_str();
@@ -154,7 +154,13 @@ int main(int argc, char** argv) {
     app.add_option("--solver", solvers, "in the solvers, cvodes and acados groups, only these optimisers")
         ->delimiter(',')
         ->check(CLI::IsMember(optimizer_names()));
+    app.add_option("--quadrature", quadratures, "in the acados and quadrature groups, only these cost rules")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"simpson", "gauss2", "rectangle"}));
     CLI11_PARSE(app, argc, argv);
+    auto rule_picked = [&](Quadrature q) {
+        return quadratures.empty() || std::find(quadratures.begin(), quadratures.end(), to_string(q)) != quadratures.end();
+    };
     auto picked = [&](const std::string& name) {
         return solvers.empty() || std::find(solvers.begin(), solvers.end(), name) != solvers.end();
     };
@@ -202,6 +208,7 @@ int main(int argc, char** argv) {
         if (!picked(name)) continue;
         // Simpson (ours: 3 cost nodes per stage) and the rectangle rule (acados': 1).
         for (Quadrature q : {Quadrature::Simpson, Quadrature::Rectangle}) {
+            if (!rule_picked(q)) continue;
             Setup s{name, Integrator::Discrete, WarmStart::Keep, 20, 70, quick ? 0.5 : std::min(seconds, 20.0)};
             s.acados_workload = true;
             s.quadrature = q;
@@ -214,6 +221,7 @@ int main(int argc, char** argv) {
         std::printf("\nrti: the default climb with each rule for the stage cost integral\n");
         header();
         for (Quadrature q : {Quadrature::Simpson, Quadrature::Gauss2, Quadrature::Rectangle}) {
+            if (!rule_picked(q)) continue;
             Setup s{"rti", Integrator::Discrete, WarmStart::Keep, 20, 70, whole};
             s.quadrature = q;
             run(*m, s);
