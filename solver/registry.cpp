@@ -53,6 +53,9 @@ OptimizerOptions default_options(const std::string& name) {
         // linearisations on this machine): escapes took up to 4 iterations and 140
         // passes, 10-14 ms, at dt_ctrl 0.01.
         o.sqp.qp_budget = kQpBudgetPerPeriod;
+        // final_linearisation stays on: off (the residual before the step decides on a
+        // second iteration) the update is 20-25% faster, but measured (README "Solver
+        // benchmark") it climbs no better and the patent rule's p95 doubles.
     } else if (name == "sqp") {
         // The tip-space Hessian omits the speed term's curvature, so on its own SQP
         // converges only linearly (about x0.75 per iteration on the reference OCP);

@@ -124,6 +124,24 @@ public:
                 break;
             }
             st.iterations = it + 1;
+            // Without a final linearisation the update ends on the step: when the
+            // iteration cap is reached, or when the residual before this step was
+            // already below on_demand_kkt (RTI's hold phases). It saves a whole
+            // linearisation per update (the next update makes its own: its parameters
+            // moved); st.kkt is then the residual before the step, st.cost the cost
+            // after it.
+            if (!options_.sqp.final_linearisation) {
+                const bool capped = st.iterations >= options_.max_iterations;
+                const bool enough = st.iterations >= options_.sqp.min_iterations && options_.sqp.on_demand_kkt > 0 &&
+                                    st.kkt <= options_.sqp.on_demand_kkt;
+                const bool spent = st.iterations >= options_.sqp.min_iterations && options_.sqp.qp_budget > 0 &&
+                                   st.qp_iterations >= options_.sqp.qp_budget;
+                if (capped || enough || spent) {
+                    st.cost = accepted_cost_;
+                    st.status = SolveStatus::IterationLimit;
+                    break;
+                }
+            }
         }
         st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return st;
@@ -143,6 +161,7 @@ private:
     std::vector<double> gN_, HN_;
     StageData data_;
     VecX x0_;
+    double accepted_cost_ = 0.0;  // J at the iterate the last line search accepted
     double mu_ = 1.0;  // merit penalty
     Hessian hessian_ = Hessian::TipSpace;  // of this iteration
     double delta_last_ = 0.0;  // the last inertia correction of this solve (0: none yet)
@@ -361,7 +380,8 @@ private:
                 for (int i = 0; i < NX; ++i) Xt_[k * NX + i] = X_[k * NX + i] + alpha * P.dx[k][i];
             for (int k = 0; k < N_; ++k)
                 for (int i = 0; i < NU; ++i) Ut_[k * NU + i] = U_[k * NU + i] + alpha * P.du[k][i];
-            const double merit = objective(ocp, Xt_, Ut_, false, trial_) + mu_ * defect_norm1(Xt_, trial_);
+            const double trial_cost = objective(ocp, Xt_, Ut_, false, trial_);
+            const double merit = trial_cost + mu_ * defect_norm1(Xt_, trial_);
             // Armijo, with room for rounding: near the optimum the predicted decrease is
             // below what the cost (hundreds) can resolve, and a step must still be taken.
             const double rounding = kRounding * std::fabs(merit0);
@@ -369,6 +389,7 @@ private:
                 X_.swap(Xt_);
                 U_.swap(Ut_);
                 for (int k = 0; k <= N_; ++k) lambda_[k] += alpha * (P.lambda[k] - lambda_[k]);
+                accepted_cost_ = trial_cost;
                 return true;
             }
             ++st.line_search_cuts;

@@ -21,6 +21,10 @@ struct SqpOptions {
     // kQpBudgetPerPeriod: the closed loop makes it kQpPassesPerSecond * dt_ctrl
     // (rti's default); off where no closed loop sets it.
     int qp_budget = 0;
+    // false: an update whose last step ends it (iteration cap, on_demand_kkt met
+    // before the step, budget spent) does not linearise again to report the KKT
+    // residual after it (rti: half its cost functions); default true.
+    bool final_linearisation = true;
     double exact_hessian_kkt = 0.0;  // > 0: below this KKT residual, iterate with the exact Hessian; default 0 (off)
 };
 

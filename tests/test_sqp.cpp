@@ -121,6 +121,36 @@ TEST(SqpClimbing, AdmittedHoldsAloneGiveTheSamePlanBitForBit) {
     }
 }
 
+// Without the final linearisation an RTI update whose residual before the step is
+// below on_demand_kkt ends on that step: the same plan and the same cost (the line
+// search's value is the linearisation's, bit for bit), the residual before the step
+// reported, and one linearisation fewer.
+TEST(SqpClimbing, RtiWithoutTheFinalLinearisationTakesTheSameStep) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    const Ocp ocp = climbing_ocp(*m);
+    const std::vector<double> x0(m->x_nominal, m->x_nominal + m->nx);
+    auto warm = make_optimizer("rti", *m, ocp.stages);
+    SolveStats w;
+    for (int update = 0; update < 60; ++update) w = warm->solve(ocp, x0.data());
+    ASSERT_LT(w.kkt, default_options("rti").sqp.on_demand_kkt) << "the plan is not settled: a harder case than meant";
+    OptimizerOptions lazy = default_options("rti");
+    lazy.sqp.final_linearisation = false;
+    OptimizerOptions eager = default_options("rti");
+    eager.sqp.final_linearisation = true;
+    auto a = make_optimizer("rti", *m, ocp.stages, &lazy);
+    auto b = make_optimizer("rti", *m, ocp.stages, &eager);
+    a->set_guess(warm->states(), warm->inputs());
+    b->set_guess(warm->states(), warm->inputs());
+    const SolveStats sa = a->solve(ocp, x0.data()), sb = b->solve(ocp, x0.data());
+    EXPECT_EQ(sa.iterations, 1);
+    EXPECT_EQ(sb.iterations, 1);
+    EXPECT_EQ(a->inputs(), b->inputs());
+    EXPECT_EQ(a->states(), b->states());
+    EXPECT_EQ(sa.cost, sb.cost);
+    EXPECT_GE(sa.kkt, sb.kkt) << "the residual before the step, not after it";
+}
+
 // sqp along closed-loop climbs (dt_ctrl 0.05), over the stretches where it used to
 // stop short of convergence: escapes from holds, where the exact Hessian (taken
 // below a KKT residual of 0.1) is indefinite. Before its inertia correction each

@@ -51,7 +51,7 @@ struct Setup {
     std::string algorithm;   // nlopt: "slsqp" (its default), "lbfgs", "mma"; empty: the default
     int repetitions;         // 0: --repetitions
     bool acados_workload = false;  // ../shared/anchors/acados: the patent's rule, Sm = Smf = 1
-    Quadrature quadrature = Quadrature::Simpson;
+    Quadrature quadrature = ClimbOptions{}.quadrature;  // the climbs' default unless a row says
     Setup(std::string solver_, Integrator integrator_, WarmStart warm_start_, int stages_, int holds_,
           double seconds_, std::string algorithm_ = "", int repetitions_ = 0)
         : solver(std::move(solver_)), integrator(integrator_), warm_start(warm_start_), stages(stages_),
