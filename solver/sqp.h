@@ -55,7 +55,8 @@ public:
     }
 
     const char* name() const override { return name_; }
-    const char* version() const override { return "1"; }
+    // 2 (2026-12-24): the Riccati budget (qp_budget).
+    const char* version() const override { return "2"; }
     const std::vector<double>& states() const override { return X_; }
     const std::vector<double>& inputs() const override { return U_; }
     void set_guess(const std::vector<double>& states, const std::vector<double>& inputs) override {

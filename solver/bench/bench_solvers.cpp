@@ -202,19 +202,19 @@ int main(int argc, char** argv) {
                  quick ? 0.02 : (name == "rti" ? 0.3 : 0.1)});
 
     if (wanted("acados")) {
-    std::printf("\nthe acados anchor's workload (../shared/anchors/acados: patent rule, Sm = Smf = 1, 20 s, warm start keep)\n");
-    header();
-    for (const std::string& name : {std::string("rti"), std::string("sqp")}) {
-        if (!picked(name)) continue;
-        // Simpson (ours: 3 cost nodes per stage) and the rectangle rule (acados': 1).
-        for (Quadrature q : {Quadrature::Simpson, Quadrature::Rectangle}) {
-            if (!rule_picked(q)) continue;
-            Setup s{name, Integrator::Discrete, WarmStart::Keep, 20, 70, quick ? 0.5 : std::min(seconds, 20.0)};
-            s.acados_workload = true;
-            s.quadrature = q;
-            run(*m, s);
+        std::printf("\nthe acados anchor's workload (../shared/anchors/acados: patent rule, Sm = Smf = 1, 20 s, warm start keep)\n");
+        header();
+        for (const std::string& name : {std::string("rti"), std::string("sqp")}) {
+            if (!picked(name)) continue;
+            // Simpson (ours: 3 cost nodes per stage) and the rectangle rule (acados': 1).
+            for (Quadrature q : {Quadrature::Simpson, Quadrature::Rectangle}) {
+                if (!rule_picked(q)) continue;
+                Setup s{name, Integrator::Discrete, WarmStart::Keep, 20, 70, quick ? 0.5 : std::min(seconds, 20.0)};
+                s.acados_workload = true;
+                s.quadrature = q;
+                run(*m, s);
+            }
         }
-    }
     }
 
     if (wanted("quadrature")) {
@@ -229,39 +229,39 @@ int main(int argc, char** argv) {
     }
 
     if (wanted("warm")) {
-    std::printf("\nrti: warm starts (docs/method.md section 7), and Qh predicted as states (%s)\n",
-                predicted ? predicted->name : "no such robot");
-    header();
-    run(*m, {"rti", Integrator::Discrete, WarmStart::Shift, 20, 70, whole});
-    run(*m, {"rti", Integrator::Discrete, WarmStart::Fractional, 20, 70, whole});
-    if (predicted) {
-        run(*predicted, {"rti", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
-        run(*predicted, {"sqp", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
-    }
+        std::printf("\nrti: warm starts (docs/method.md section 7), and Qh predicted as states (%s)\n",
+                    predicted ? predicted->name : "no such robot");
+        header();
+        run(*m, {"rti", Integrator::Discrete, WarmStart::Shift, 20, 70, whole});
+        run(*m, {"rti", Integrator::Discrete, WarmStart::Fractional, 20, 70, whole});
+        if (predicted) {
+            run(*predicted, {"rti", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
+            run(*predicted, {"sqp", Integrator::Discrete, WarmStart::Keep, 20, 70, whole});
+        }
     }
 
     if (wanted("growth")) {
-    std::printf("\nrti: growth with the number of stages (70 holds) and of holds (20 stages), first %.0f s\n",
-                std::min(seconds, 10.0));
-    header();
-    std::vector<double> xs, ys;
-    for (int stages : {10, 20, 40, 80}) {
-        run(*m, {"rti", Integrator::Discrete, WarmStart::Keep, stages, 70, std::min(whole, 10.0)});
-        xs.push_back(stages);
-        ys.push_back(rows.back().median_ms);
-    }
-    double a, b;
-    fit(xs, ys, a, b);
-    std::printf("  fit: median_ms = %.4f + %.5f * stages\n", a, b);
-    xs.clear();
-    ys.clear();
-    for (int holds : {20, 70, 200, 400}) {
-        run(*m, {"rti", Integrator::Discrete, WarmStart::Keep, 20, holds, std::min(whole, 10.0)});
-        xs.push_back(holds);
-        ys.push_back(rows.back().median_ms);
-    }
-    fit(xs, ys, a, b);
-    std::printf("  fit: median_ms = %.4f + %.6f * holds\n", a, b);
+        std::printf("\nrti: growth with the number of stages (70 holds) and of holds (20 stages), first %.0f s\n",
+                    std::min(seconds, 10.0));
+        header();
+        std::vector<double> xs, ys;
+        for (int stages : {10, 20, 40, 80}) {
+            run(*m, {"rti", Integrator::Discrete, WarmStart::Keep, stages, 70, std::min(whole, 10.0)});
+            xs.push_back(stages);
+            ys.push_back(rows.back().median_ms);
+        }
+        double a, b;
+        fit(xs, ys, a, b);
+        std::printf("  fit: median_ms = %.4f + %.5f * stages\n", a, b);
+        xs.clear();
+        ys.clear();
+        for (int holds : {20, 70, 200, 400}) {
+            run(*m, {"rti", Integrator::Discrete, WarmStart::Keep, 20, holds, std::min(whole, 10.0)});
+            xs.push_back(holds);
+            ys.push_back(rows.back().median_ms);
+        }
+        fit(xs, ys, a, b);
+        std::printf("  fit: median_ms = %.4f + %.6f * holds\n", a, b);
     }
 
     if (!csv.empty()) {
