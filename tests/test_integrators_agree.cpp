@@ -23,19 +23,32 @@ double max_rel(const std::vector<double>& a, const std::vector<double>& b) {
     return err / scale;
 }
 
+// A stage of the grid wall's OCP: the nominal pose perturbed, random inputs, the
+// reference parameters (every weight 1, sigma 100), the grid's 70 holds for every tip.
+struct GridStage {
+    std::vector<double> x, u, p, holds;
+};
+
+GridStage grid_stage(const climb_model& m, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> d(-1, 1);
+    GridStage c{std::vector<double>(m.x_nominal, m.x_nominal + m.nx), std::vector<double>(m.nu),
+                std::vector<double>(m.np, 1.0), {}};
+    for (int i = 0; i < m.nlinks; ++i) c.x[i] += 0.2 * d(rng);
+    for (double& v : c.u) v = 0.5 * d(rng);
+    c.p[m.p_sigma] = 100;
+    for (int j = 0; j < 14; ++j)
+        for (double hx : {-0.6, -0.3, 0.0, 0.3, 0.6}) c.holds.insert(c.holds.end(), {hx, 0.3 * j, 0.8, 15.0});
+    return c;
+}
+
 }  // namespace
 
 TEST(IntegratorsAgree, DiscreteAndCvodesOnPatent10) {
     const climb_model* m = climb_model_find("patent10");
     ASSERT_NE(m, nullptr);
-    std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> d(-1, 1);
-    std::vector<double> x(m->x_nominal, m->x_nominal + m->nx), u(m->nu), p(m->np, 1.0), holds;
-    for (int i = 0; i < m->nlinks; ++i) x[i] += 0.2 * d(rng);
-    for (double& v : u) v = 0.5 * d(rng);
-    p[m->p_sigma] = 100;
-    for (int j = 0; j < 14; ++j)
-        for (double hx : {-0.6, -0.3, 0.0, 0.3, 0.6}) holds.insert(holds.end(), {hx, 0.3 * j, 0.8, 15.0});
+    const GridStage c = grid_stage(*m, 5);
+    const std::vector<double>&x = c.x, &u = c.u, &p = c.p, &holds = c.holds;
 
     DiscreteIntegrator discrete(*m);
     CvodesIntegrator cvodes(*m);
@@ -78,14 +91,8 @@ TEST(IntegratorsAgree, DiscreteAndCvodesOnPatent10) {
 TEST(IntegratorsAgree, EveryQuadratureRuleHasItsOrder) {
     const climb_model* m = climb_model_find("patent10");
     ASSERT_NE(m, nullptr);
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> d(-1, 1);
-    std::vector<double> x(m->x_nominal, m->x_nominal + m->nx), u(m->nu), p(m->np, 1.0), holds;
-    for (int i = 0; i < m->nlinks; ++i) x[i] += 0.2 * d(rng);
-    for (double& v : u) v = 0.5 * d(rng);
-    p[m->p_sigma] = 100;
-    for (int j = 0; j < 14; ++j)
-        for (double hx : {-0.6, -0.3, 0.0, 0.3, 0.6}) holds.insert(holds.end(), {hx, 0.3 * j, 0.8, 15.0});
+    const GridStage c = grid_stage(*m, 7);
+    const std::vector<double>&x = c.x, &u = c.u, &p = c.p, &holds = c.holds;
     DiscreteIntegrator discrete(*m);
     CvodesIntegrator cvodes(*m);
     struct Rule {
@@ -124,7 +131,7 @@ TEST(IntegratorsAgree, EveryQuadratureRuleHasItsOrder) {
             // Every rule's gradient is the derivative of its own cost (central differences
             // of the value alone), and its Hessian that of its gradient.
             const int nz = m->nx + m->nu;
-            std::vector<double> fd(nz), zx = x, zu = u;
+            std::vector<double> zx = x, zu = u;
             StageResult plus, minus;
             plus.resize(*m);
             minus.resize(*m);
