@@ -31,31 +31,73 @@ const char* to_string(Quadrature q) {
     return "unknown";
 }
 
+namespace {
+
+// The quadrature's nodes in a stage of length h, and their weights; returns their count.
+int quadrature_nodes(Quadrature q, double h, double tau[3], double weight[3]) {
+    switch (q) {
+        case Quadrature::Simpson:
+            tau[0] = 0.0, tau[1] = 0.5 * h, tau[2] = h;
+            weight[0] = h / 6, weight[1] = 4 * h / 6, weight[2] = h / 6;
+            return 3;
+        case Quadrature::Gauss2: {
+            const double offset = 0.5 / std::sqrt(3.0);
+            tau[0] = (0.5 - offset) * h, tau[1] = (0.5 + offset) * h;
+            weight[0] = weight[1] = 0.5 * h;
+            return 2;
+        }
+        case Quadrature::Rectangle:
+            tau[0] = 0.0;
+            weight[0] = h;
+            return 1;
+    }
+    return 0;
+}
+
+}  // namespace
+
+void DiscreteIntegrator::stage_gradient(const StageData& d, const double* x, const double* u, StageResult& out) {
+    const int nx = m_.nx, nu = m_.nu, nz = nx + nu;
+    double tau[3], weight[3];
+    const int nodes = quadrature_nodes(d.quadrature, d.h, tau, weight);
+    const bool kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && nu == nx;
+    m_.step_sens(x, u, d.h, out.x_next.data(), out.A.data(), out.B.data());
+    out.cost = 0.0;
+    std::fill(out.grad.begin(), out.grad.end(), 0.0);
+    for (int i = 0; i < nodes; ++i) {
+        const double t = tau[i], w = weight[i];
+        m_.step_sens(x, u, t, x_.data(), A_.data(), B_.data());
+        double l;
+        m_.stage_cost_grad(x_.data(), u, d.p, d.holds, d.n_holds, &l, g_.data());
+        out.cost += w * l;
+        if (kinematic) {  // S = [[I, t I], [0, I]]
+            for (int j = 0; j < nx; ++j) {
+                out.grad[j] += w * g_[j];
+                out.grad[nx + j] += w * (t * g_[j] + g_[nx + j]);
+            }
+            continue;
+        }
+        // S' g with S = [[A, B], [0, I]]
+        for (int c = 0; c < nx; ++c) {
+            double s = 0.0;
+            for (int r = 0; r < nx; ++r) s += A_[r + c * nx] * g_[r];
+            out.grad[c] += w * s;
+        }
+        for (int c = 0; c < nu; ++c) {
+            double s = g_[nx + c];
+            for (int r = 0; r < nx; ++r) s += B_[r + c * nx] * g_[r];
+            out.grad[nx + c] += w * s;
+        }
+    }
+    (void)nz;
+}
+
 void DiscreteIntegrator::stage(const StageData& d, const double* x, const double* u, Hessian kind,
                                bool derivatives, StageResult& out) {
     const int nx = m_.nx, nu = m_.nu, nz = nx + nu;
     // The quadrature's nodes in the stage and weights.
     double tau[3], weight[3];
-    int nodes = 0;
-    switch (d.quadrature) {
-        case Quadrature::Simpson:
-            nodes = 3;
-            tau[0] = 0.0, tau[1] = 0.5 * d.h, tau[2] = d.h;
-            weight[0] = d.h / 6, weight[1] = 4 * d.h / 6, weight[2] = d.h / 6;
-            break;
-        case Quadrature::Gauss2: {
-            const double offset = 0.5 / std::sqrt(3.0);
-            nodes = 2;
-            tau[0] = (0.5 - offset) * d.h, tau[1] = (0.5 + offset) * d.h;
-            weight[0] = weight[1] = 0.5 * d.h;
-            break;
-        }
-        case Quadrature::Rectangle:
-            nodes = 1;
-            tau[0] = 0.0;
-            weight[0] = d.h;
-            break;
-    }
+    const int nodes = quadrature_nodes(d.quadrature, d.h, tau, weight);
     // The stage's end state and sensitivities come from the last node when it is
     // at the end (Simpson), else from a step of their own.
     const bool end_is_a_node = tau[nodes - 1] == d.h;

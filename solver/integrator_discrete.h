@@ -19,6 +19,10 @@ public:
     // With `derivatives` false only out.x_next and out.cost are filled (line searches).
     void stage(const StageData& d, const double* x, const double* u, Hessian kind, bool derivatives,
                StageResult& out);
+    // out.x_next, A, B, cost and grad, not hess: the generated gradient alone at each
+    // node (about 40% of the Hessian's cost), for a KKT residual that decides whether
+    // to iterate on.
+    void stage_gradient(const StageData& d, const double* x, const double* u, StageResult& out);
 
 private:
     const climb_model& m_;

@@ -87,7 +87,11 @@ public:
             // where the tip-space one (no speed-term curvature) is only linear.
             if (options_.sqp.exact_hessian_kkt > 0 && it > 0 && st.kkt < options_.sqp.exact_hessian_kkt)
                 hessian_ = Hessian::Exact;
-            const double cost = linearise(ocp);
+            // After a step, where RTI most often stops (on_demand_kkt), the residual that
+            // decides needs only gradients: the Hessians are computed when it goes on.
+            const bool gradients_first = it > 0 && options_.sqp.on_demand_kkt > 0 &&
+                                         ocp.integrator == Integrator::Discrete && hessian_ == Hessian::TipSpace;
+            double cost = gradients_first ? linearise_gradients() : linearise(ocp);
             st.cost = cost;
             st.kkt = kkt_residual();
             if (!std::isfinite(cost) || !std::isfinite(st.kkt)) {
@@ -111,6 +115,7 @@ public:
                 st.status = SolveStatus::IterationLimit;
                 break;
             }
+            if (gradients_first) cost = linearise(ocp);
             SolveStatus failure = SolveStatus::Converged;
             bool stepped = step(ocp, cost, st, failure);
             if (!stepped && switches && hessian_ == Hessian::Exact) {
@@ -225,6 +230,19 @@ private:
     }
 
     double linearise(const Ocp& ocp) { return objective(ocp, X_, U_, true, stage_); }
+
+    // The stage maps, sensitivities and cost gradients at (X_, U_), no Hessians: what
+    // the KKT residual reads (discrete integrator only).
+    double linearise_gradients() {
+        double J = 0.0;
+        for (int k = 0; k < N_; ++k) {
+            integrator_.stage_gradient(data_, x(X_, k), u(U_, k), stage_[k]);
+            J += stage_[k].cost;
+        }
+        double phi;
+        terminal_cost(data_, x(X_, N_), hessian_, true, phi, gN_, HN_);
+        return J + phi;
+    }
 
     double defect_norm1(const std::vector<double>& X, const std::vector<StageResult>& st) const {
         double c = 0.0;
