@@ -16,9 +16,9 @@ add_compile_options(-Wall -Wextra)
 if(CLIMB_NATIVE)
   add_compile_options(-O3 -march=native)
   # Without AVX-512: built with it (GCC 12, Eigen 3.4, on this project's 2-core
-  # machine) rti fails its line search at most updates of the grid climb (297 of 415
-  # before it stops), with it off the climb is the baseline build's. Not understood
-  # yet; AVX2 and FMA stay on.
+  # machine) rti fails its line search at most updates of the grid climb and 33 of
+  # climb_tests fail; with it off they pass and the grid is climbed. Not understood
+  # yet (README "Solver benchmark"); AVX2 and FMA stay on.
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-mno-avx512f CLIMB_HAS_MNO_AVX512F)
   if(CLIMB_HAS_MNO_AVX512F)
