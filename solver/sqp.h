@@ -261,11 +261,12 @@ private:
             const Eigen::Map<const Eigen::Matrix<double, NX, NX>> A(s.A.data());
             const Eigen::Map<const Eigen::Matrix<double, NX, NU>> B(s.B.data());
             const Eigen::Map<const Eigen::Matrix<double, NX + NU, 1>> g(s.grad.data());
-            VecU ru = g.template tail<NU>() + B.transpose() * lambda_[k + 1] - qp_.zu_lower[k] + qp_.zu_upper[k];
+            // lazyProduct: coefficient-wise, not Eigen's dynamic GEMV kernel (3% of an update).
+            VecU ru = g.template tail<NU>() + B.transpose().lazyProduct(lambda_[k + 1]) - qp_.zu_lower[k] + qp_.zu_upper[k];
             r = std::max(r, ru.cwiseAbs().maxCoeff());
             if (k > 0) {
-                VecX rx = g.template head<NX>() + A.transpose() * lambda_[k + 1] - lambda_[k] - qp_.zx_lower[k] +
-                          qp_.zx_upper[k];
+                VecX rx = g.template head<NX>() + A.transpose().lazyProduct(lambda_[k + 1]) - lambda_[k] -
+                          qp_.zx_lower[k] + qp_.zx_upper[k];
                 r = std::max(r, rx.cwiseAbs().maxCoeff());
             }
             for (int i = 0; i < NX; ++i) r = std::max(r, std::fabs(s.x_next[i] - X_[(k + 1) * NX + i]));
