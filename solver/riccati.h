@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 #include <Eigen/StdVector>
 
+#include <cmath>
 #include <vector>
 
 namespace climb::solver {
@@ -56,6 +57,34 @@ inline void cholesky_backward_in_place(const Eigen::Matrix<double, N, N>& llt, R
       B(k, c) = s / llt(k, k);
     }
 }
+// The Cholesky factor of A in place, in A's lower triangle (the upper one is left
+// as it was): false if a pivot is not positive. Plain loops in the order of Eigen's
+// unblocked LLT (pivot minus the row's squared norm, then each entry below minus its
+// dot product, then divided), which gives its factor bit for bit for these sizes
+// (checked on random 12x12 matrices) at a fraction of the instructions: Eigen sends
+// the column update through its dynamic-size GEMV kernel (5% of an rti update).
+template <int N>
+inline bool cholesky_in_place(Eigen::Matrix<double, N, N>& A) {
+  for (int k = 0; k < N; ++k) {
+    double x = A(k, k);
+    if (k > 0) {
+      double s = 0.0;
+      for (int j = 0; j < k; ++j) s += A(k, j) * A(k, j);
+      x -= s;
+    }
+    if (x <= 0.0) return false;
+    x = std::sqrt(x);
+    A(k, k) = x;
+    for (int i = k + 1; i < N; ++i) {
+      double acc = 0.0;
+      for (int j = 0; j < k; ++j) acc += A(i, j) * A(k, j);
+      A(i, k) -= acc;
+    }
+    for (int i = k + 1; i < N; ++i) A(i, k) /= x;
+  }
+  return true;
+}
+
 // L L' X = B.
 template <int N, typename Rhs>
 inline void cholesky_solve_in_place(const Eigen::Matrix<double, N, N>& llt, Rhs& B) {
@@ -127,7 +156,7 @@ class Riccati {
   void forward(const VecX& dx0);
 
   int N_;
-  Array<Eigen::LLT<MatUU>> llt_;  // per stage, kept for resolve()
+  Array<MatUU> chol_;  // per stage, the Cholesky factor of H (lower triangle), kept for resolve()
   Array<MatUX> G_;
 };
 
@@ -149,7 +178,7 @@ Riccati<NX, NU>::Riccati(int N)
       K(N, MatUX::Zero()),
       kff(N, VecU::Zero()),
       N_(N),
-      llt_(N, Eigen::LLT<MatUU>(MatUU::Identity())),
+      chol_(N, MatUU::Identity()),
       G_(N, MatUX::Zero()) {}
 
 template <int NX, int NU>
@@ -170,14 +199,14 @@ bool Riccati<NX, NU>::solve(const VecX& dx0) {
     const MatUX G = S[k] + PB.transpose().lazyProduct(A[k]);
     const VecU h = r[k] + B[k].transpose().lazyProduct(Pbp);
 
-    Eigen::LLT<MatUU>& llt = llt_[k];
-    llt.compute(H);
-    if (llt.info() != Eigen::Success) return false;
+    MatUU& L = chol_[k];
+    L = H;
+    if (!cholesky_in_place<NU>(L)) return false;
     G_[k] = G;
     K[k] = -G;
-    cholesky_solve_in_place<NU>(llt.matrixLLT(), K[k]);
+    cholesky_solve_in_place<NU>(L, K[k]);
     kff[k] = -h;
-    cholesky_solve_in_place<NU>(llt.matrixLLT(), kff[k]);
+    cholesky_solve_in_place<NU>(L, kff[k]);
 
     const MatXX PA = Pn.lazyProduct(A[k]);
     const MatXX Pk = Q[k] + A[k].transpose().lazyProduct(PA) + G.transpose().lazyProduct(K[k]);
@@ -196,13 +225,13 @@ void Riccati<NX, NU>::resolve(const VecX& dx0) {
     if constexpr (NX == NU) {
       if (kinematic) {
         kff[k] = -(r[k] + h * Pbp);
-        cholesky_solve_in_place<NU>(llt_[k].matrixLLT(), kff[k]);
+        cholesky_solve_in_place<NU>(chol_[k], kff[k]);
         p[k] = q[k] + Pbp + G_[k].transpose().lazyProduct(kff[k]);
         continue;
       }
     }
     kff[k] = -(r[k] + B[k].transpose().lazyProduct(Pbp));
-    cholesky_solve_in_place<NU>(llt_[k].matrixLLT(), kff[k]);
+    cholesky_solve_in_place<NU>(chol_[k], kff[k]);
     p[k] = q[k] + A[k].transpose().lazyProduct(Pbp) + G_[k].transpose().lazyProduct(kff[k]);
   }
   forward(dx0);
@@ -239,18 +268,18 @@ bool Riccati<NX, NU>::solve_kinematic(const VecX& dx0) {
     H.diagonal().array() += regularisation;
     const MatUX G = S[k] + h * Pn;
     const VecU hv = r[k] + h * Pbp;
-    Eigen::LLT<MatUU>& llt = llt_[k];
-    llt.compute(H);
-    if (llt.info() != Eigen::Success) return false;
+    MatUU& L = chol_[k];
+    L = H;
+    if (!cholesky_in_place<NU>(L)) return false;
     G_[k] = G;
     // With Y = L^{-1} G: G' H^{-1} G = Y'Y (symmetric by construction) and K = -L^{-T} Y.
     MatUX Y = G;
-    cholesky_forward_in_place<NU>(llt.matrixLLT(), Y);
+    cholesky_forward_in_place<NU>(L, Y);
     P[k] = Q[k] + Pn - Y.transpose().lazyProduct(Y);
     K[k] = -Y;
-    cholesky_backward_in_place<NU>(llt.matrixLLT(), K[k]);
+    cholesky_backward_in_place<NU>(L, K[k]);
     kff[k] = -hv;
-    cholesky_solve_in_place<NU>(llt.matrixLLT(), kff[k]);
+    cholesky_solve_in_place<NU>(L, kff[k]);
     p[k] = q[k] + Pbp + G.transpose().lazyProduct(kff[k]);
   }
   forward(dx0);
