@@ -10,7 +10,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <initializer_list>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace climb::cli {
 
@@ -98,6 +101,29 @@ Parameter bool_param(const char* name, const char* help, Get field) {
             }};
 }
 
+// A field that takes one of a few named values ("is not a, b or c" otherwise); the
+// table's text is what it shows.
+template <class Get, class T>
+Parameter choice_param(const char* name, const char* help, Get field, std::vector<std::pair<std::string, T>> choices) {
+    return {{name, "", help},
+            [field, choices](const RunOptions& o) {
+                for (const auto& [text, value] : choices)
+                    if (field(o) == value) return text;
+                return std::string();
+            },
+            [field, choices](RunOptions& o, const std::string& n, const std::string& v) {
+                std::string names;
+                for (std::size_t i = 0; i < choices.size(); ++i) {
+                    if (v == choices[i].first) {
+                        field(o) = choices[i].second;
+                        return;
+                    }
+                    names += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i].first;
+                }
+                throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not " + names);
+            }};
+}
+
 // A hands' or feet's weight: empty (the common weight) unless given.
 template <class Get>
 Parameter group_weight(const char* name, const char* help, Get field) {
@@ -136,7 +162,18 @@ Parameter limb_weights(const char* name, const char* help, Get field) {
             }};
 }
 
-const char* hessian_name(Hessian h) { return h == Hessian::TipSpace ? "tip_space" : "exact"; }
+// Choices that are their own names (string fields), and enum choices named by to_string.
+std::vector<std::pair<std::string, std::string>> names(std::initializer_list<const char*> list) {
+    std::vector<std::pair<std::string, std::string>> v;
+    for (const char* n : list) v.emplace_back(n, n);
+    return v;
+}
+template <class E>
+std::vector<std::pair<std::string, E>> enum_choices(std::initializer_list<E> list) {
+    std::vector<std::pair<std::string, E>> v;
+    for (E e : list) v.emplace_back(climb::solver::to_string(e), e);
+    return v;
+}
 
 const std::vector<Parameter>& table() {
 #define F(expr) [](auto& o) -> auto& { return expr; }
@@ -188,13 +225,8 @@ const std::vector<Parameter>& table() {
         real_param("start_tolerance", "m", "a fitted start tip farther than this from its hold is reported off its hold", F(o.climb.start_tolerance), 0.0, true),
         real_param("plant_tau", "s", "actuator lag of the plant, unknown to the controller (0: none)", F(o.climb.plant_tau), 0.0, false),
         // Disturbances (README "Disturbances"; solver/climb_options.h Disturbances).
-        {{"fail", "", "a hold gives way: none, time (fail_hold at fail_time), grasp (fail_hold when first grasped) or random (each grasp with fail_probability)"},
-         [](const RunOptions& o) { return o.climb.disturb.fail; },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             if (v != "none" && v != "time" && v != "grasp" && v != "random")
-                 throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not none, time, grasp or random");
-             o.climb.disturb.fail = v;
-         }},
+        choice_param("fail", "a hold gives way: none, time (fail_hold at fail_time), grasp (fail_hold when first grasped) or random (each grasp with fail_probability)",
+                     F(o.climb.disturb.fail), names({"none", "time", "grasp", "random"})),
         int_param("fail_hold", "", "the hold id that gives way (-1: at fail_time the highest hold held, with grasp the first grasped)", F(o.climb.disturb.fail_hold), -1, 1000000000),
         real_param("fail_time", "s", "when the hold gives way (fail=time)", F(o.climb.disturb.fail_time), 0.0, false),
         probability_param("fail_probability", "probability that a grasp's hold gives way (fail=random)", F(o.climb.disturb.fail_probability)),
@@ -208,36 +240,14 @@ const std::vector<Parameter>& table() {
         real_param("push_time", "s", "when the push comes", F(o.climb.disturb.push_time), 0.0, false),
         real_param("start_perturbation", "rad", "uniform noise on the start pose's joint angles, drawn from the seed", F(o.climb.start_perturbation), 0.0, false),
         real_param("floor_weight", "", "weight of the floor and wall-edge penalty on every joint (0: none)", F(o.climb.floor_weight), 0.0, false),
-        {{"edges", "", "the wall's side edges bound the body: none (the floor only, default) or wall (x in [-width/2, width/2])"},
-         [](const RunOptions& o) { return std::string(o.wall_edges ? "wall" : "none"); },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             if (v == "wall") o.wall_edges = true;
-             else if (v == "none") o.wall_edges = false;
-             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not wall or none");
-         }},
-                {{"hessian", "", "rti/sqp QP Hessian: tip_space or exact"},
-         [](const RunOptions& o) { return std::string(hessian_name(o.climb.hessian)); },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             if (v == "tip_space") o.climb.hessian = Hessian::TipSpace;
-             else if (v == "exact") o.climb.hessian = Hessian::Exact;
-             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not tip_space or exact");
-         }},
-        {{"quadrature", "", "discrete integrator's rule for the stage cost: simpson, gauss2 or rectangle (acados' h l(x_k, u_k))"},
-         [](const RunOptions& o) { return std::string(climb::solver::to_string(o.climb.quadrature)); },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             if (v == "simpson") o.climb.quadrature = Quadrature::Simpson;
-             else if (v == "gauss2") o.climb.quadrature = Quadrature::Gauss2;
-             else if (v == "rectangle") o.climb.quadrature = Quadrature::Rectangle;
-             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not simpson, gauss2 or rectangle");
-         }},
-        {{"warm_start", "", "warm start: keep, shift or fractional"},
-         [](const RunOptions& o) { return std::string(climb::solver::to_string(o.solver.warm_start)); },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             if (v == "keep") o.solver.warm_start = WarmStart::Keep;
-             else if (v == "shift") o.solver.warm_start = WarmStart::Shift;
-             else if (v == "fractional") o.solver.warm_start = WarmStart::Fractional;
-             else throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not keep, shift or fractional");
-         }},
+        choice_param("edges", "the wall's side edges bound the body: none (the floor only, default) or wall (x in [-width/2, width/2])",
+                     F(o.wall_edges), std::vector<std::pair<std::string, bool>>{{"wall", true}, {"none", false}}),
+        choice_param("hessian", "rti/sqp QP Hessian: tip_space or exact", F(o.climb.hessian),
+                     std::vector<std::pair<std::string, Hessian>>{{"tip_space", Hessian::TipSpace}, {"exact", Hessian::Exact}}),
+        choice_param("quadrature", "discrete integrator's rule for the stage cost: simpson, gauss2 or rectangle (acados' h l(x_k, u_k))",
+                     F(o.climb.quadrature), enum_choices({Quadrature::Simpson, Quadrature::Gauss2, Quadrature::Rectangle})),
+        choice_param("warm_start", "warm start: keep, shift or fractional", F(o.solver.warm_start),
+                     enum_choices({WarmStart::Keep, WarmStart::Shift, WarmStart::Fractional})),
         int_param("max_iterations", "", "iterations (nlopt: evaluations) per update, at most", F(o.solver.max_iterations), 1, kMaxIterations),
         real_param("kkt_tolerance", "", "converged below this KKT residual", F(o.solver.kkt_tolerance), 0.0, true),
         real_param("on_demand_kkt", "", "rti: past its one iteration an update iterates while the KKT residual is above this (0: never)",
@@ -246,13 +256,7 @@ const std::vector<Parameter>& table() {
                    F(o.solver.sqp.final_linearisation)),
         int_param("qp_budget", "", "rti/sqp: Riccati passes per update at most (0: none; -1: 3000 per second of dt_ctrl)",
                   F(o.solver.sqp.qp_budget), -1, kMaxIterations),
-        {{"nlopt_algorithm", "", "nlopt: slsqp, lbfgs or mma"},
-         [](const RunOptions& o) { return o.solver.nlopt.algorithm; },
-         [](RunOptions& o, const std::string& n, const std::string& v) {
-             if (v != "slsqp" && v != "lbfgs" && v != "mma")
-                 throw std::invalid_argument("parameter '" + n + "': '" + v + "' is not slsqp, lbfgs or mma");
-             o.solver.nlopt.algorithm = v;
-         }},
+        choice_param("nlopt_algorithm", "nlopt: slsqp, lbfgs or mma", F(o.solver.nlopt.algorithm), names({"slsqp", "lbfgs", "mma"})),
         real_param("nlopt_max_seconds", "s", "nlopt: time budget per update (0: none; makes runs depend on the machine)", F(o.solver.nlopt.max_seconds), 0.0, false),
         int_param("cgmres_kmax", "", "cgmres: GMRES iterations per update", F(o.solver.cgmres.kmax), 1, kMaxGmresIterations),
         real_param("cgmres_zeta", "1/s", "cgmres: continuation gain (0: 0.5 / dt_ctrl)", F(o.solver.cgmres.zeta), 0.0, false),
