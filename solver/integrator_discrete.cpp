@@ -57,7 +57,7 @@ int quadrature_nodes(Quadrature q, double h, double tau[3], double weight[3]) {
 }  // namespace
 
 void DiscreteIntegrator::stage_gradient(const StageData& d, const double* x, const double* u, StageResult& out) {
-    const int nx = m_.nx, nu = m_.nu, nz = nx + nu;
+    const int nx = m_.nx, nu = m_.nu;
     double tau[3], weight[3];
     const int nodes = quadrature_nodes(d.quadrature, d.h, tau, weight);
     const bool kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && nu == nx;
@@ -89,7 +89,6 @@ void DiscreteIntegrator::stage_gradient(const StageData& d, const double* x, con
             out.grad[nx + c] += w * s;
         }
     }
-    (void)nz;
 }
 
 void DiscreteIntegrator::stage(const StageData& d, const double* x, const double* u, Hessian kind,

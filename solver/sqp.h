@@ -102,16 +102,7 @@ public:
                 st.status = SolveStatus::Converged;
                 break;
             }
-            if (it >= options_.max_iterations) {
-                st.status = SolveStatus::IterationLimit;
-                break;
-            }
-            if (it >= options_.sqp.min_iterations && options_.sqp.on_demand_kkt > 0 && st.kkt <= options_.sqp.on_demand_kkt) {
-                st.status = SolveStatus::IterationLimit;
-                break;
-            }
-            if (it >= options_.sqp.min_iterations && options_.sqp.qp_budget > 0 &&  // < 0: not set by a closed loop, off
-                st.qp_iterations >= options_.sqp.qp_budget) {
+            if (enough_iterations(it, st)) {
                 st.status = SolveStatus::IterationLimit;
                 break;
             }
@@ -130,23 +121,15 @@ public:
                 break;
             }
             st.iterations = it + 1;
-            // Without a final linearisation the update ends on the step: when the
-            // iteration cap is reached, or when the residual before this step was
-            // already below on_demand_kkt (RTI's hold phases). It saves a whole
-            // linearisation per update (the next update makes its own: its parameters
-            // moved); st.kkt is then the residual before the step, st.cost the cost
-            // after it.
-            if (!options_.sqp.final_linearisation) {
-                const bool capped = st.iterations >= options_.max_iterations;
-                const bool enough = st.iterations >= options_.sqp.min_iterations && options_.sqp.on_demand_kkt > 0 &&
-                                    st.kkt <= options_.sqp.on_demand_kkt;
-                const bool spent = st.iterations >= options_.sqp.min_iterations && options_.sqp.qp_budget > 0 &&
-                                   st.qp_iterations >= options_.sqp.qp_budget;
-                if (capped || enough || spent) {
-                    st.cost = accepted_cost_;
-                    st.status = SolveStatus::IterationLimit;
-                    break;
-                }
+            // Without a final linearisation the update ends on the step, with the
+            // residual before it deciding (RTI's hold phases: below on_demand_kkt). It
+            // saves a whole linearisation per update (the next update makes its own:
+            // its parameters moved); st.kkt is then the residual before the step,
+            // st.cost the cost after it.
+            if (!options_.sqp.final_linearisation && enough_iterations(st.iterations, st)) {
+                st.cost = accepted_cost_;
+                st.status = SolveStatus::IterationLimit;
+                break;
             }
         }
         st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -227,6 +210,17 @@ private:
         double phi;
         terminal_cost(data_, x(X, N_), hessian_, derivatives, phi, gN_, HN_);
         return J + phi;
+    }
+
+    // Whether an update that has taken `iterations` SQP steps stops short of
+    // convergence: at the iteration cap; past min_iterations, with the residual below
+    // on_demand_kkt or the Riccati budget spent (qp_budget < 0: not set by a closed
+    // loop, off).
+    bool enough_iterations(int iterations, const SolveStats& st) const {
+        if (iterations >= options_.max_iterations) return true;
+        if (iterations < options_.sqp.min_iterations) return false;
+        return (options_.sqp.on_demand_kkt > 0 && st.kkt <= options_.sqp.on_demand_kkt) ||
+               (options_.sqp.qp_budget > 0 && st.qp_iterations >= options_.sqp.qp_budget);
     }
 
     double linearise(const Ocp& ocp) { return objective(ocp, X_, U_, true, stage_); }
