@@ -215,6 +215,7 @@ const std::vector<Parameter>& table() {
         bool_param("match_hands", "arbitration: a hand may take the hold the other hand holds (matching), true or false", F(o.climb.match_hands)),
         bool_param("lookahead", "arbitration: the moving limb's field offers only the holds fewest moves from the goal, and a limb whose move gains goes first, true or false", F(o.climb.lookahead)),
         real_param("foot_above", "m", "arbitration: a foot may take a hold up to this far above the waist (0: only below it)", F(o.climb.foot_above), 0.0, false),
+        real_param("pose_weight", "1/rad^2", "release=planned: weight of the planner's poses in the cost (0: none)", F(o.climb.pose_weight), 0.0, false),
         real_param("guide_step", "m", "arbitration: a guide well this far from the moving tip towards its nearest offered hold, while that is farther (0: none)", F(o.climb.guide_step), 0.0, false),
         real_param("r_grasp", "m", "a tip this close to a hold starts holding it", F(o.climb.metrics.r_grasp), 0.0, true),
         real_param("r_release", "m", "a holding tip lets go beyond this distance (>= r_grasp)", F(o.climb.metrics.r_release), 0.0, true),

@@ -12,7 +12,9 @@
 
 #include <unistd.h>
 
+#include "cli/parameters.h"
 #include "cli/plan_wall.h"
+#include "cli/run_climb.h"
 #include "climbmpc/model.h"
 
 namespace climb::cli {
@@ -42,11 +44,30 @@ const std::string& build_identity() {
     return id;
 }
 
-// The cache file of a wall and robot, or empty when there is no cache.
+// The run's rules as the planner takes them; throws on a bad parameter.
+climb::solver::ClimbOptions run_rules(const RunSpec& spec) {
+    const double* sigma = spec.wall && spec.wall->sigma ? &*spec.wall->sigma : nullptr;
+    return make_run_options(spec.solver, spec.wall ? spec.wall->goal_height : 0.0, sigma, spec.parameters).climb;
+}
+
+// The rules in a key: the planner's parameters, shortest exact round trip.
+std::string rules_text(const RunSpec& spec) {
+    try {
+        const climb::solver::planner::PlanOptions o = climb::solver::planner::rules_of(run_rules(spec));
+        return fmt::format("r_grasp={} reach_fraction={} match_hands={} foot_above={}", o.r_grasp, o.reach_fraction,
+                           o.match_hands, o.foot_above);
+    } catch (const std::exception&) {
+        return "-";  // the run reports its bad parameter; its plan is empty
+    }
+}
+
+// The cache file of a wall, robot and rules, or empty when there is no cache.
 fs::path cache_file(const RunSpec& spec) {
     const char* dir = std::getenv("CLIMB_PLAN_CACHE");
     if (!dir || !*dir || build_identity().empty() || spec.wall_hash.empty()) return {};
-    return fs::path(dir) / fmt::format("{}-{}-{}.plan", spec.robot, spec.wall_hash, build_identity());
+    const std::string rules = rules_text(spec);
+    const auto rules_hash = static_cast<unsigned long long>(XXH3_64bits(rules.data(), rules.size()));
+    return fs::path(dir) / fmt::format("{}-{}-{:016x}-{}.plan", spec.robot, spec.wall_hash, rules_hash, build_identity());
 }
 
 bool read_cell(const fs::path& file, PlanCell& c) {
@@ -107,7 +128,8 @@ PlanCell plan_cell(const RunSpec& spec) {
     try {
         const climb_model* m = climb_model_find(spec.robot.c_str());
         if (!m || !spec.wall) return c;
-        const climb::solver::planner::PlanResult r = plan_wall(*spec.wall, *m);
+        const climb::solver::planner::PlanResult r =
+            climb::solver::planner::plan(*m, solver_wall(*spec.wall), plan_options(*spec.wall, *m, {}, run_rules(spec)));
         c.verdict = climb::solver::planner::verdict_name(r.verdict);
         c.moves = r.moves;
         if (r.verdict == climb::solver::planner::Verdict::Climbable) {
@@ -121,13 +143,15 @@ PlanCell plan_cell(const RunSpec& spec) {
     return c;
 }
 
+PlanKey plan_key(const RunSpec& spec) { return {spec.wall_hash, spec.robot + "\x1f" + rules_text(spec)}; }
+
 PlanCell PlanCache::get(const RunSpec& spec) {
     std::promise<PlanCell> mine;
     std::shared_future<PlanCell> plan;
     bool first = false;
     {
         std::lock_guard<std::mutex> lock(mu_);
-        auto [it, inserted] = plans_.try_emplace({spec.wall_hash, spec.robot});
+        auto [it, inserted] = plans_.try_emplace(plan_key(spec));
         if (inserted) it->second = mine.get_future().share();
         first = inserted;
         plan = it->second;
@@ -139,7 +163,7 @@ PlanCell PlanCache::get(const RunSpec& spec) {
 
 void PlanCache::put(const RunSpec& spec, const PlanCell& cell) {
     std::lock_guard<std::mutex> lock(mu_);
-    auto [it, inserted] = plans_.try_emplace({spec.wall_hash, spec.robot});
+    auto [it, inserted] = plans_.try_emplace(plan_key(spec));
     if (!inserted) return;
     std::promise<PlanCell> ready;
     ready.set_value(cell);

@@ -1,4 +1,4 @@
-// The reachability planner's verdict per (wall hash, robot), computed once per
+// The reachability planner's verdict per (wall hash, robot, rules), computed once per
 // sweep: every run of a sweep carries it in runs.csv (`plannable`,
 // `planned_moves`, `plan_sequences`), so "climbed / plannable" is one division. Thread-safe: the
 // first run of a wall and robot plans it, runs of the same pair on other threads
@@ -31,10 +31,16 @@ struct PlanCell {
     std::vector<std::vector<int>> sequences;
 };
 
-// The plan of a run's wall and robot (plan_wall; the wall's start and goal, the
-// default r_grasp and reach). Never throws: a wall or robot the planner refuses
-// gives an empty verdict (the run itself reports the error).
+// The plan of a run's wall and robot under the run's own rules (r_grasp,
+// reach_fraction, match_hands, foot_above: "climbed / plannable" compares like with
+// like), from the wall's start to its goal. Never throws: a wall, robot or parameter
+// the planner refuses gives an empty verdict (the run itself reports the error).
 PlanCell plan_cell(const RunSpec& spec);
+
+// What a plan depends on: the wall's hash, the robot and the run's rules; runs with
+// the same key share one plan.
+using PlanKey = std::pair<std::string, std::string>;
+PlanKey plan_key(const RunSpec& spec);
 
 // plan_cell through the CLIMB_PLAN_CACHE folder, when it is set.
 PlanCell cached_plan_cell(const RunSpec& spec);
@@ -47,7 +53,7 @@ public:
 
 private:
     std::mutex mu_;
-    std::map<std::pair<std::string, std::string>, std::shared_future<PlanCell>> plans_;
+    std::map<PlanKey, std::shared_future<PlanCell>> plans_;
 };
 
 }  // namespace climb::cli

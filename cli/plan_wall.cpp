@@ -26,4 +26,15 @@ PlanResult plan_wall(const climb::walls::Wall& wall, const climb_model& m, const
     return plan(m, solver_wall(wall), plan_options(wall, m, finish));
 }
 
+std::vector<climb::solver::ClimbOptions::PlannedMove> planned_moves(const PlanResult& plan,
+                                                                    const climb::walls::Wall& wall) {
+    std::vector<climb::solver::ClimbOptions::PlannedMove> moves;
+    const std::vector<double>* before = &plan.start_raised;
+    for (const auto& mv : plan.sequence) {
+        moves.push_back({mv.limb, static_cast<int>(wall.find_hold(mv.to) - wall.holds.data()), *before, mv.reach});
+        before = &mv.raised;
+    }
+    return moves;
+}
+
 }  // namespace climb::cli

@@ -1,7 +1,7 @@
 // The reachability planner (solver/planner/) for a wall file and a robot: the
-// planner's input from the wall (its holds, start, goal) with the closed loop's
-// default r_grasp, reach_fraction and floor, so that a wall's verdict is one
-// number per wall and robot whatever a run's parameters.
+// planner's input from the wall (its holds, start, goal) and a run's rules
+// (r_grasp, reach_fraction, match_hands, foot_above; the floor), and its plan as
+// the moves the `planned` release follows.
 #pragma once
 
 #include <vector>
@@ -17,13 +17,17 @@ namespace climb::cli {
 // own finish holds, and without those the waist at the wall's goal_height. Throws std::invalid_argument for a finish id that is
 // not on the wall, and what wall_start_holds and the planner throw.
 // `rules`: r_grasp, reach_fraction, match_hands and foot_above are taken from it
-// (runs and their plannable column use the defaults, so a wall's verdict is one
-// per wall and robot; `climb plan --set` tries others).
+// (a run's plannable column uses the run's own; `climb plan --set` sets them).
 climb::solver::planner::PlanOptions plan_options(const climb::walls::Wall& wall, const climb_model& m,
                                                  const std::vector<int>& finish = {},
                                                  const climb::solver::ClimbOptions& rules = {});
 
 climb::solver::planner::PlanResult plan_wall(const climb::walls::Wall& wall, const climb_model& m,
                                              const std::vector<int>& finish = {});
+
+// A plan's moves as the `planned` release takes them: limb, hold index into the
+// wall, and the planner's poses (the one each move starts from, the one it ends in).
+std::vector<climb::solver::ClimbOptions::PlannedMove> planned_moves(const climb::solver::planner::PlanResult& plan,
+                                                                    const climb::walls::Wall& wall);
 
 }  // namespace climb::cli

@@ -58,13 +58,14 @@ RunRecord run_climb(const RunSpec& spec, PlanCache* plans) {
         // x in [-width/2, width/2]).
         const double edge = o.wall_edges ? wall.width / 2 : HUGE_VAL;
         o.climb.bounds = {0.0, -edge, edge};
-        if (o.climb.release == "planned") {
+        // (Not again where this run's plan cell, under the same rules, found none.)
+        if (o.climb.release == "planned" && (rec.plan.verdict.empty() || rec.plan.verdict == "climbable")) {
             // The planner's fewest-move sequence under this run's rules (a yardstick:
             // how far the motion alone gets when the holds are chosen for it).
             const climb::solver::planner::PlanResult plan =
                 climb::solver::planner::plan(*m, solver_wall(wall), plan_options(wall, *m, {}, o.climb));
-            for (const auto& mv : plan.sequence)
-                o.climb.planned_moves.push_back({mv.limb, static_cast<int>(wall.find_hold(mv.to) - wall.holds.data())});
+            o.climb.planned_moves = planned_moves(plan, wall);
+            if (plan.verdict == climb::solver::planner::Verdict::Climbable) o.climb.start_pose = plan.start_pose;
         }
         rec.result = climb::solver::climb(*m, solver_wall(wall), o.climb);
         rec.solver_version = rec.result.solver_version;

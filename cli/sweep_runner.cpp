@@ -170,8 +170,9 @@ SweepSummary run_sweep(const std::vector<RunSpec>& all, const SweepOptions& opti
     // (plan_later) another run's, filled into its row when it comes.
     std::vector<std::optional<PlanCell>> task_plans(n);
     std::vector<char> plan_later(n, 0);
-    using PlanKey = std::pair<std::string, std::string>;  // wall hash, robot
-    const auto key_of = [&](int i) { return PlanKey{todo[i]->wall_hash, todo[i]->robot}; };
+    std::vector<PlanKey> keys(n);  // wall hash, robot, rules
+    for (int i = 0; i < n; ++i) keys[i] = plan_key(*todo[i]);
+    const auto key_of = [&](int i) { return keys[i]; };
     std::map<PlanKey, PlanCell> plans;   // known
     std::map<PlanKey, int> planning;     // being planned by that run's worker
     std::map<const climb::walls::Wall*, std::string> wall_yaml;

@@ -126,8 +126,22 @@ struct ClimbOptions {
     // release = "planned" (a yardstick of the motion, not the product's controller):
     // the arbitration's machinery, but the limb that lets go and the hold it goes
     // to are the reachability planner's next move (limb, hold index), in order.
-    struct PlannedMove { int limb, hold; };
+    // With each move the planner's poses (nq each, may be empty): `before`, the
+    // pose the move starts from (the stance before it with the waist raised as far
+    // as its four holds allow), and `reach`, the pose its IK ended the move in. With
+    // pose_weight > 0 the cost pulls the configuration towards `before` while every
+    // limb holds and towards `reach` while the move's limb is in flight (README
+    // "MoonBoard routes").
+    struct PlannedMove {
+        int limb, hold;
+        std::vector<double> before = {}, reach = {};
+    };
     std::vector<PlannedMove> planned_moves;
+    double pose_weight = 0.5;     // S_pose of the planner's poses (release = planned only)
+    // Non-empty (nq): the start pose, instead of the start fit (release = planned:
+    // the planner's, which its first move starts from; the fit can leave a tip off
+    // a hold the planner's IK puts it on).
+    std::vector<double> start_pose;
     // The guide well: a hold of the field is a well about 1/sqrt(sigma) wide (0.1 m),
     // which pulls nothing from 0.3 m and more. While the moving limb's nearest offered
     // hold is farther than guide_step from its tip, the limb's field also has a guide

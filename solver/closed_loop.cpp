@@ -65,7 +65,8 @@ ClimbResult climb(const climb_model& m, const std::vector<WallHold>& wall, const
 
     // No floor weight, no lift: the start as the fit left it.
     const double lift = o.floor_weight > 0 ? start_lift_weight : 0.0;
-    const StartPose start = fit_start_pose(m, wall, o.start_holds, o.start_on_holds, o.bounds, lift);
+    const StartPose start = o.start_pose.empty() ? fit_start_pose(m, wall, o.start_holds, o.start_on_holds, o.bounds, lift)
+                                                 : given_start_pose(m, wall, o.start_holds, o.start_pose);
     // A goal the start already reaches is no climb (it would be "climbed" at 0 s).
     if (o.finish_holds.empty() && start.x[m.nlinks + 1] >= o.goal_height)
         throw std::invalid_argument("climb: goal_height " + std::to_string(o.goal_height) +

@@ -118,6 +118,18 @@ std::vector<double> nominal_under(const climb_model& m, const double* targets) {
     return seed;
 }
 
+// Each tip's distance from its start hold.
+static void set_residuals(const climb_model& m, const std::vector<WallHold>& wall, StartPose& s) {
+    const int nt = m.ntips;
+    std::vector<double> tips(2 * nt);
+    m.tips(s.x.data(), tips.data());
+    s.residuals.clear();
+    for (int k = 0; k < nt; ++k) {
+        const WallHold& h = wall[s.holds[k]];
+        s.residuals.push_back(std::hypot(tips[2 * k] - h.x, tips[2 * k + 1] - h.y));
+    }
+}
+
 StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start_holds,
                          bool on_holds, const WallBounds& bounds, double lift) {
     const int nt = m.ntips;
@@ -143,12 +155,21 @@ StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall
     for (int h : s.holds)
         if (h < 0 || h >= static_cast<int>(wall.size())) throw std::invalid_argument("climb: a start hold is not on the wall");
     s.x = fit_from_seeds(m, wall, s.holds, bounds, lift);
-    std::vector<double> tips(2 * nt);
-    m.tips(s.x.data(), tips.data());
-    for (int k = 0; k < nt; ++k) {
-        const WallHold& h = wall[s.holds[k]];
-        s.residuals.push_back(std::hypot(tips[2 * k] - h.x, tips[2 * k + 1] - h.y));
-    }
+    set_residuals(m, wall, s);
+    return s;
+}
+
+StartPose given_start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start_holds,
+                           const std::vector<double>& q) {
+    if (static_cast<int>(q.size()) != m.nq) throw std::invalid_argument("climb: start_pose needs nq entries");
+    if (static_cast<int>(start_holds.size()) != m.ntips) throw std::invalid_argument("climb: start_holds needs one hold per limb");
+    for (int h : start_holds)
+        if (h < 0 || h >= static_cast<int>(wall.size())) throw std::invalid_argument("climb: a start hold is not on the wall");
+    StartPose s;
+    s.holds = start_holds;
+    s.x.assign(m.x_nominal, m.x_nominal + m.nx);
+    std::copy(q.begin(), q.end(), s.x.begin());
+    set_residuals(m, wall, s);
     return s;
 }
 

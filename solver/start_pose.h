@@ -37,4 +37,10 @@ std::vector<double> nominal_under(const climb_model& m, const double* targets);
 StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start_holds,
                          bool on_holds, const WallBounds& bounds = {}, double lift = 0.0);
 
+// A pose given from outside (the planner's, for release = planned: nq entries, the
+// rest of the state as x_nominal), with its residuals from `start_holds` (one per
+// tip). Throws std::invalid_argument on a wrong size or a hold off the wall.
+StartPose given_start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start_holds,
+                           const std::vector<double>& q);
+
 }  // namespace climb::solver

@@ -60,6 +60,10 @@ public:
         s.p[m_.p_floor_y] = uniform(0, 1) < 0.5 ? near_point(1) : uniform(-0.1, 0.5);
         s.p[m_.p_wall_xmin] = uniform(0, 1) < 0.5 ? near_point(0) : uniform(-0.5, 0.0);
         s.p[m_.p_wall_xmax] = uniform(0, 1) < 0.5 ? near_point(0) : uniform(0.0, 0.5);
+        // The reference pose: near x (the planner's pose a few cm and degrees away),
+        // its weight of the wells' order.
+        s.p[m_.p_pose_weight] = uniform(0.5, 5);
+        for (int i = 0; i < m_.nq; ++i) s.p[m_.p_pose + i] = s.x[i] + uniform(-0.3, 0.3);
 
         std::vector<double> tips(2 * m_.ntips);
         m_.tips(s.x.data(), tips.data());

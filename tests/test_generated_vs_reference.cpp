@@ -47,6 +47,8 @@ Reference reference_inputs(const climb_model& m, const Sample& s) {
     r.params.wall_xmin = s.p[m.p_wall_xmin];
     r.params.wall_xmax = s.p[m.p_wall_xmax];
     r.params.eps = CLIMB_BOUNDARY_EPS;
+    r.params.pose_weight = s.p[m.p_pose_weight];
+    r.params.pose = block(m.p_pose, m.nq);
     for (int j = 0; j < s.n_holds; ++j) {
         const double* h = &s.holds[CLIMB_HOLD_STRIDE * j];
         r.holds.push_back({h[0], h[1], h[2], static_cast<unsigned>(h[3])});

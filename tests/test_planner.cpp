@@ -242,10 +242,10 @@ TEST(Planner, AFootAboveTheWaistOpensAProblemThatNeedsIt) {
     EXPECT_GT(r.moves, 0);
 }
 
-// release = planned (a yardstick of the motion): the closed loop takes the planner's
-// holds in the planner's order. On MoonBoard 185773 (6C+, 9 moves under matching and
-// a foot up to 0.3 m above the waist) the NMPC carries the plan out to the finish,
-// hold by hold, with the guide well drawing each limb across the 0.4-0.8 m gaps.
+// release = planned: the closed loop takes the planner's holds in the planner's order
+// (and its poses, pose_weight's default). On MoonBoard 185773 (6C+, 9 moves under
+// matching and a foot up to 0.3 m above the waist) the NMPC carries the plan out to
+// the finish, hold by hold, with the guide well drawing each limb across the 0.4-0.8 m gaps.
 TEST(Planner, PlannedReleaseClimbsTheRouteItsPlanGives) {
     const climb::walls::Wall wall = moonboard("185773");
     const climb_model& m = *climb_model_find("patent10_board");
@@ -259,25 +259,67 @@ TEST(Planner, PlannedReleaseClimbsTheRouteItsPlanGives) {
     const std::vector<WallHold> holds = climb::cli::solver_wall(wall);
     const PlanResult plan = climb::solver::planner::plan(m, holds, climb::cli::plan_options(wall, m, {}, o));
     ASSERT_EQ(plan.verdict, Verdict::Climbable);
-    for (const PlanMove& mv : plan.sequence)
-        o.planned_moves.push_back({mv.limb, static_cast<int>(wall.find_hold(mv.to) - wall.holds.data())});
+    o.planned_moves = climb::cli::planned_moves(plan, wall);
     o.start_holds = climb::cli::wall_start_holds(wall, m);
     o.finish_holds = climb::cli::wall_finish_holds(wall);
     const climb::solver::ClimbResult r = climb::solver::climb(m, holds, o);
     EXPECT_TRUE(r.metrics.climbed) << r.status << ", best height " << r.metrics.best_height;
     EXPECT_GE(r.metrics.support_min, 2);
     EXPECT_EQ(r.metrics.downward_regrasps, 0);
-    // Every grasp after the start holds is the planner's: its holds, limb by limb.
+    // The planner's holds, limb by limb, are taken in its order: each limb's planned
+    // holds are a subsequence of the holds it was seen on (a tip that passes slowly
+    // over another hold on its way is seen grasping it for a moment: the metrics
+    // count it, the arbitration does not take it).
     for (int k = 0; k < m.ntips; ++k) {
         std::vector<int> planned = {plan.start_stance[k]};
         for (const PlanMove& mv : plan.sequence)
             if (mv.limb == k) planned.push_back(mv.to);
-        std::vector<int> got;
+        std::size_t found = 0;
         for (int id : r.metrics.hold_sequence[k])
-            if (got.empty() || got.back() != id) got.push_back(id);
-        EXPECT_EQ(got, std::vector<int>(planned.begin(), planned.begin() + std::min(planned.size(), got.size())))
-            << m.tip_names[k];
+            if (found < planned.size() && id == planned[found]) ++found;
+        EXPECT_EQ(found, planned.size()) << m.tip_names[k];
     }
+}
+
+// The planner's poses as the cost's reference (pose_weight): on MoonBoard 104439 (7A+,
+// 11 moves under matching and a foot up to 0.5 m above the waist) the NMPC given only
+// the planner's holds leaves the body crouched below the stances the planner raised it
+// to and stops short of a hold the plan reaches from higher; pulled towards the
+// planner's pose of each move it climbs the route to the finish hold, hold by hold.
+TEST(Planner, PlannersPosesCarryARouteItsHoldsAloneDoNot) {
+    const climb::walls::Wall wall = moonboard("104439");
+    const climb_model& m = *climb_model_find("patent10_board");
+    climb::solver::ClimbOptions o;
+    o.match_hands = true;
+    o.foot_above = 0.5;
+    o.guide_step = 0.15;
+    o.regrasp_timeout = 4.0;
+    o.release = "planned";
+    o.time_limit = 40.0;
+    const std::vector<WallHold> holds = climb::cli::solver_wall(wall);
+    const PlanResult plan = climb::solver::planner::plan(m, holds, climb::cli::plan_options(wall, m, {}, o));
+    ASSERT_EQ(plan.verdict, Verdict::Climbable);
+    o.planned_moves = climb::cli::planned_moves(plan, wall);
+    ASSERT_EQ(o.planned_moves.size(), plan.sequence.size());
+    for (const auto& mv : o.planned_moves) {
+        ASSERT_EQ(mv.before.size(), static_cast<std::size_t>(m.nq));
+        ASSERT_EQ(mv.reach.size(), static_cast<std::size_t>(m.nq));
+    }
+    o.start_holds = climb::cli::wall_start_holds(wall, m);
+    o.finish_holds = climb::cli::wall_finish_holds(wall);
+    o.start_pose = plan.start_pose;
+
+    o.pose_weight = 0.0;
+    const climb::solver::ClimbResult holds_only = climb::solver::climb(m, holds, o);
+    EXPECT_FALSE(holds_only.metrics.climbed) << "best height " << holds_only.metrics.best_height;
+
+    o.pose_weight = 0.5;
+    const climb::solver::ClimbResult posed = climb::solver::climb(m, holds, o);
+    EXPECT_TRUE(posed.metrics.climbed) << posed.status << ", best height " << posed.metrics.best_height;
+    EXPECT_EQ(posed.start_off_holds, 0);
+    EXPECT_GE(posed.metrics.support_min, 2);
+    EXPECT_GE(posed.metrics.share_support_ge3, 0.85);
+    EXPECT_EQ(posed.metrics.downward_regrasps, 0);
 }
 
 // The closed loop's start fit, local from the nominal pose, tries the planner's other

@@ -102,7 +102,9 @@ TEST_F(QhPredicted, TableLayout) {
     EXPECT_EQ(qp->p_floor_y, fr->p_floor_y);
     EXPECT_EQ(qp->p_wall_xmin, fr->p_wall_xmin);
     EXPECT_EQ(qp->p_wall_xmax, fr->p_wall_xmax);
-    EXPECT_EQ(fr->p_wall_xmax, fr->np - 1);
+    EXPECT_EQ(qp->p_pose_weight, fr->p_pose_weight);
+    EXPECT_EQ(qp->p_pose, fr->p_pose);
+    EXPECT_EQ(fr->p_pose + fr->nq, fr->np);
     for (int i = 0; i < nq; ++i) {
         EXPECT_EQ(qp->x_nominal[i], fr->x_nominal[i]);
         EXPECT_EQ(qp->x_lower[i], fr->x_lower[i]);

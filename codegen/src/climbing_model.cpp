@@ -51,8 +51,10 @@ ClimbingModel::ClimbingModel(const RobotDescription& robot) : robot_(robot) {
     layout_.floor_y = layout_.floor + 1;
     layout_.wall_xmin = layout_.floor_y + 1;
     layout_.wall_xmax = layout_.wall_xmin + 1;
-    layout_.vref = predicted ? layout_.wall_xmax + 1 : -1;
-    layout_.np = (predicted ? layout_.vref : layout_.wall_xmax) + 1;
+    layout_.pose_weight = layout_.wall_xmax + 1;
+    layout_.pose = layout_.pose_weight + 1;
+    layout_.vref = predicted ? layout_.pose + nq_ : -1;
+    layout_.np = predicted ? layout_.vref + 1 : layout_.pose + nq_;
 
     x_ = inputs(g_, "x", nx_);
     u_ = inputs(g_, "u", nu_);
@@ -196,7 +198,27 @@ int ClimbingModel::stage_cost(const Vec& x, const Vec& u) {
     const int waist = ntips();
     l = g_.sub(l, g_.mul(g_.mul(p_[layout_.sh + waist], qh_weight(x, waist)), vy[waist]));
     for (int i = 0; i < nu_; ++i) l = g_.add(l, g_.mul(p_[layout_.su + i], g_.mul(u[i], u[i])));
-    return g_.add(l, boundary_penalty(x));
+    return g_.add(g_.add(l, boundary_penalty(x)), pose_penalty(x));
+}
+
+// S_pose sum_i (q_i - r_i)^2 over the configuration: a reference pose (the
+// planner's, when the release rule follows its plan); S_pose = 0 turns it off.
+int ClimbingModel::pose_penalty(const Vec& x) {
+    int sum = g_.zero();
+    for (int i = 0; i < nq_; ++i) {
+        const int d = g_.sub(x[i], p_[layout_.pose + i]);
+        sum = g_.add(sum, g_.mul(d, d));
+    }
+    return g_.mul(p_[layout_.pose_weight], sum);
+}
+
+// Its (exact, constant) curvature 2 S_pose on the configuration's diagonal.
+void ClimbingModel::add_pose_curvature(int n, Vec& H) {
+    const int c = g_.mul(g_.constant(2.0), p_[layout_.pose_weight]);
+    for (int i = 0; i < nq_; ++i) {
+        const std::size_t d = static_cast<std::size_t>(i) * (n + 1);
+        H[d] = g_.add(H[d], c);
+    }
 }
 
 int ClimbingModel::terminal_cost(const Vec& x) {
@@ -204,7 +226,7 @@ int ClimbingModel::terminal_cost(const Vec& x) {
     int phi = g_.zero();
     for (int k = 0; k < ntips(); ++k)
         phi = g_.add(phi, g_.mul(p_[layout_.smf + k], well(k, t[2 * k], t[2 * k + 1])));
-    return g_.add(phi, boundary_penalty(x));
+    return g_.add(g_.add(phi, boundary_penalty(x)), pose_penalty(x));
 }
 
 namespace {
@@ -401,6 +423,7 @@ void ClimbingModel::build_functions() {
         Ht[d] = g_.mul(g_.constant(2.0), p_[layout_.su + i]);
     }
     add_boundary_curvature(x_, nz, Ht);
+    add_pose_curvature(nz, Ht);
     add("stage_cost_hess_tipspace", "stage cost, gradient and the convex tip-space Hessian",
         {X, U, P, HOLDS, NH, "double *l", "double *g", "double *H"}, join({cost_grad, outputs("H", Ht)}));
 
@@ -409,6 +432,7 @@ void ClimbingModel::build_functions() {
     const Outputs term_grad = join({{{"*phi", phi}}, outputs("g", gphi)});
     Vec terminal_tipspace = tipspace_curvature(x_, layout_.smf, nx_);
     add_boundary_curvature(x_, nx_, terminal_tipspace);
+    add_pose_curvature(nx_, terminal_tipspace);
     add("terminal_cost", "terminal cost Phi(x, p)", {X, P, HOLDS, NH, "double *phi"}, {{"*phi", phi}});
     add("terminal_cost_hess", "terminal cost, gradient and exact Hessian in x",
         {X, P, HOLDS, NH, "double *phi", "double *g", "double *H"},
@@ -491,6 +515,8 @@ GeneratedRobot generate_robot(const RobotDescription& robot, const std::string& 
       << "#define " << U << "_P_FLOOR_Y " << pl.floor_y << "\n"
       << "#define " << U << "_P_WALL_XMIN " << pl.wall_xmin << "\n"
       << "#define " << U << "_P_WALL_XMAX " << pl.wall_xmax << "\n"
+      << "#define " << U << "_P_POSE_WEIGHT " << pl.pose_weight << "\n"
+      << "#define " << U << "_P_POSE " << pl.pose << "\n"
       << "#define " << U << "_P_VREF " << pl.vref << "\n\n"
       << "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
       << "extern const climb_model climb_model_" << N << ";\n\n";
@@ -541,6 +567,7 @@ GeneratedRobot generate_robot(const RobotDescription& robot, const std::string& 
       << "    " << U << "_P_QH, " << U << "_P_SM, " << U << "_P_SMF, " << U << "_P_SH, " << U << "_P_SU, " << U << "_P_SIGMA, "
       << U << "_P_VREF,\n"
       << "    " << U << "_P_FLOOR, " << U << "_P_FLOOR_Y, " << U << "_P_WALL_XMIN, " << U << "_P_WALL_XMAX,\n"
+      << "    " << U << "_P_POSE_WEIGHT, " << U << "_P_POSE,\n"
       << "    link_names, link_parent, link_length, tip_names, tip_link, x_nominal, x_lower, x_upper,\n";
     for (std::size_t i = 0; i < model.functions().size(); ++i)
         c << "    " << model.functions()[i].name << (i + 1 < model.functions().size() ? ",\n" : "\n");

@@ -15,9 +15,10 @@
 namespace climb::codegen {
 
 // Offsets of the parameter blocks in p; vref is -1 unless Qh is predicted.
-// floor, floor_y, wall_xmin, wall_xmax: the boundary penalty's weight and bounds.
+// floor, floor_y, wall_xmin, wall_xmax: the boundary penalty's weight and bounds;
+// pose_weight, pose (nq): the reference pose's weight and the pose.
 struct ParamLayout {
-    int qh, sm, smf, sh, su, sigma, floor, floor_y, wall_xmin, wall_xmax, vref, np;
+    int qh, sm, smf, sh, su, sigma, floor, floor_y, wall_xmin, wall_xmax, pose_weight, pose, vref, np;
 };
 
 class ClimbingModel {
@@ -56,6 +57,9 @@ private:
     // The boundary penalty S_floor sum over every joint point of h(y - floor_y) +
     // h(x - x_min) + h(x_max - x), h the smooth min(0, d)^2 (climbmpc/model.h).
     int boundary_penalty(const Vec& x);
+    // S_pose |q - r|^2 (climbmpc/model.h) and its curvature on the q diagonal of an n x n matrix.
+    int pose_penalty(const Vec& x);
+    void add_pose_curvature(int n, Vec& H);
     // Its tip-space curvature: sum S_floor max(h''(d), 0) r' r over the same terms,
     // r the point coordinate's Jacobian row, added into the x block of an n x n matrix.
     void add_boundary_curvature(const Vec& x, int n, Vec& H);

@@ -85,6 +85,7 @@ struct Node {
     int best = 0;            // the fewest moves of an open entry for it
     bool closed = false;
     std::vector<double> x;   // closed: a holding pose (the one the moves from here start from)
+    std::vector<double> reach;  // closed: the pose its move's IK ended in (before the waist's raise)
     int parent = -1;
     int limb = -1, from = -1, to = -1;  // closed: the move that reached it (hold indices)
     int moves = 0;           // closed: the fewest moves
@@ -344,6 +345,7 @@ PlanResult Search::run() {
     res.highest_waist = start.x[wy_];
     res.start_feasible = start_pose(start.holds, start.x);
     if (!res.start_feasible) return res;  // nothing may let go: the arbitration needs every limb holding
+    res.start_pose.assign(start.x.begin(), start.x.begin() + m_.nq);
     nodes_.emplace_back();
     nodes_[0].holds = start.holds;
     nodes_[0].x = start.x;
@@ -369,6 +371,7 @@ PlanResult Search::run() {
             if (!move(p.x, p.holds, e.limb, j, to)) continue;  // another entry may still reach the stance
             Node& n = nodes_[i];
             n.x = to;
+            n.reach = to;
             n.parent = e.parent;
             n.limb = e.limb;
             n.from = p.holds[e.limb];
@@ -401,9 +404,13 @@ PlanResult Search::run() {
             res.highest_stance = res.goal_stance;
             for (int c = i; nodes_[c].parent >= 0; c = nodes_[c].parent) {
                 const Node& s = nodes_[c];
-                res.sequence.push_back({s.limb, wall_[s.from].id, wall_[s.to].id, s.x[wy_]});
+                const auto nq = static_cast<std::ptrdiff_t>(m_.nq);
+                res.sequence.push_back({s.limb, wall_[s.from].id, wall_[s.to].id, s.x[wy_],
+                                        std::vector<double>(s.reach.begin(), s.reach.begin() + nq),
+                                        std::vector<double>(s.x.begin(), s.x.begin() + nq)});
             }
             std::reverse(res.sequence.begin(), res.sequence.end());
+            res.start_raised.assign(nodes_[0].x.begin(), nodes_[0].x.begin() + m_.nq);
             res.stances = static_cast<int>(nodes_.size());
             return res;
         }

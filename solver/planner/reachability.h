@@ -37,6 +37,8 @@ struct PlanMove {
     int limb;       // tip index
     int from, to;   // hold ids (WallHold::id)
     double waist_y; // m: the highest waist found for the stance the move ends in
+    std::vector<double> reach;   // nq: the pose the move's IK ended in
+    std::vector<double> raised;  // nq: that stance's pose with the waist at waist_y
 };
 
 struct PlanResult {
@@ -46,6 +48,8 @@ struct PlanResult {
     std::vector<int> start_stance;  // hold ids per tip
     std::vector<int> goal_stance;   // hold ids per tip of the stance that reaches the goal (climbable)
     std::vector<PlanMove> sequence; // the fewest-move sequence (climbable)
+    std::vector<double> start_pose;    // nq: the start stance's holding pose (start_feasible)
+    std::vector<double> start_raised;  // nq: the start stance's pose with the waist raised (climbable)
     double highest_waist = 0.0;     // m: over every expanded stance (the goal's when climbable)
     std::vector<int> highest_stance;  // hold ids per tip of the stance where it is reached
     int expanded = 0;               // stances expanded (their move checked, their pose known)

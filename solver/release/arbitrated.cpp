@@ -100,6 +100,7 @@ void ArbitratedRelease::update(const LoopState& s, Ocp& ocp) {
         ocp.holds[j * CLIMB_HOLD_STRIDE + 3] = static_cast<double>(mask & wall_[j].mask);
     }
     if (guide_ >= 0) place_guide(t, s.tips, waist_y, ocp);
+    if (follow_plan_) place_pose(ocp);
     for (int k = 0; k < m_.ntips; ++k) {
         // Only a limb that is looking for a higher hold is free of the holding
         // weight and rewarded for rising; one that settles after its timeout is
@@ -146,6 +147,19 @@ void ArbitratedRelease::place_guide(double t, const double* tips, double waist_y
     g[1] = tips[2 * k + 1] + f * (wall_[target].y - tips[2 * k + 1]);
     g[2] = wall_[target].s;
     g[3] = static_cast<double>(1u << k);
+}
+
+// The planner's pose as the cost's reference: the move's `before` while every
+// limb holds, its `reach` while its limb is in flight; none after the last move.
+void ArbitratedRelease::place_pose(Ocp& ocp) const {
+    const std::vector<double>* pose = nullptr;
+    if (o_.pose_weight > 0 && next_move_ < o_.planned_moves.size()) {
+        const auto& mv = o_.planned_moves[next_move_];
+        pose = flying_ >= 0 ? &mv.reach : &mv.before;
+        if (pose->size() != static_cast<std::size_t>(m_.nq)) pose = nullptr;
+    }
+    ocp.p[m_.p_pose_weight] = pose ? o_.pose_weight : 0.0;
+    for (int i = 0; i < m_.nq; ++i) ocp.p[m_.p_pose + i] = pose ? (*pose)[i] : 0.0;
 }
 
 // Clamps and leak belong to the arbitration; the patent's rule has neither.

@@ -52,6 +52,7 @@ private:
     void choose_limb(double t, const double* tips, double waist_y, const double* qh);
     void designate(int k, double t);
     void place_guide(double t, const double* tips, double waist_y, Ocp& ocp) const;
+    void place_pose(Ocp& ocp) const;
 };
 
 }  // namespace climb::solver

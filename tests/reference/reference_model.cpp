@@ -332,6 +332,7 @@ double Model::stage(const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Pa
 
   double L = add_wells(p.sm, holds, p.sigma, grad, hess, kind);
   L += add_boundary(p, grad, hess, kind);
+  L += add_pose(x, p, grad, hess);
 
   // Speed reward -c_k v_k,y, c_k = Sh_k Qh_k, v_k,y = sum_a S_a.x u_{c_a} + u_{q0y}
   // (row y of the Jacobian is perp(S_a).y = S_a.x, and 1 for q0y). With
@@ -400,7 +401,23 @@ double Model::terminal(const Eigen::VectorXd& x, const Params& p, const std::vec
   kinematics(x);
   if (grad) zero_vector(*grad, nx());
   if (hess) zero_matrix(*hess, nx());
-  return add_wells(p.smf, holds, p.sigma, grad, hess, kind) + add_boundary(p, grad, hess, kind);
+  return add_wells(p.smf, holds, p.sigma, grad, hess, kind) + add_boundary(p, grad, hess, kind) +
+         add_pose(x, p, grad, hess);
+}
+
+double Model::add_pose(const Eigen::VectorXd& x, const Params& p, Eigen::VectorXd* grad,
+                       Eigen::MatrixXd* hess) const {
+  if (p.pose_weight == 0.0) return 0.0;
+  const int nq = nlinks() + 2;
+  require(p.pose.size() == nq, "pose must have nlinks + 2 entries");
+  double value = 0.0;
+  for (int i = 0; i < nq; ++i) {
+    const double d = x[i] - p.pose[i];
+    value += p.pose_weight * d * d;
+    if (grad) (*grad)[i] += 2.0 * p.pose_weight * d;
+    if (hess) (*hess)(i, i) += 2.0 * p.pose_weight;
+  }
+  return value;
 }
 
 double Model::stage_cost(const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Params& p,

@@ -51,6 +51,8 @@ struct Params {
   double floor = 0.0;                         // weight S_floor
   double floor_y = 0.0, wall_xmin = -1e6, wall_xmax = 1e6;  // m
   double eps = 1e-3;                          // m, smoothing length of h
+  double pose_weight = 0.0;                   // S_pose of the reference pose (0: none)
+  Eigen::VectorXd pose;                       // nlinks + 2: the reference pose r (used when pose_weight != 0)
 };
 
 // All evaluation functions are const but use per-instance scratch buffers
@@ -134,6 +136,8 @@ class Model {
                    Eigen::VectorXd* grad, Eigen::MatrixXd* hess, HessKind kind) const;
   // B(x) added into value/grad/hess (x part). Needs kinematics(x) first.
   double add_boundary(const Params& p, Eigen::VectorXd* grad, Eigen::MatrixXd* hess, HessKind kind) const;
+  // S_pose sum_i (x_i - r_i)^2 over the configuration (angles, waist x, y).
+  double add_pose(const Eigen::VectorXd& x, const Params& p, Eigen::VectorXd* grad, Eigen::MatrixXd* hess) const;
   void kinematics(const Eigen::VectorXd& x) const;  // fills S_, Sl_ and q0_
 
   Tree tree_;

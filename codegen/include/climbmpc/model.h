@@ -33,7 +33,7 @@
  *    holding an integer < 2^32.
  *  - p (np): the cost parameters, at the offsets in the table:
  *        Qh[ntips+1] Sm[ntips] Smf[ntips] Sh[ntips+1] Su[nu] sigma
- *        S_floor floor_y x_min x_max [v_ref]
+ *        S_floor floor_y x_min x_max S_pose r[nq] [v_ref]
  *    (v_ref only for a predicted-Qh model, where Qh is unused; see above). The
  *    bounds must be finite: a side without an edge is CLIMB_NO_EDGE away (there
  *    the penalty is exactly 0); S_floor = 0 turns the boundary off.
@@ -41,9 +41,11 @@
  * Cost (docs/method.md §3), with qdot the configuration speed
  * (u for the kinematic model, the speed states for a lag model):
  *    l(x,u,p) = sum_k Sm_k W_k(p_k(x)) - sum_k Sh_k Qh_k v_k,y - Sh_w Qh_w qdot_wy
- *               + sum_i Su_i u_i^2 + B(x),      v_k,y = (d p_k,y / d x) qdot
+ *               + sum_i Su_i u_i^2 + B(x) + R(x),      v_k,y = (d p_k,y / d x) qdot
  *    (Qh_k = p[p_qh + k] frozen, z_k + v_ref s predicted)
- *    Phi(x,p) = sum_k Smf_k W_k(p_k(x)) + B(x)
+ *    Phi(x,p) = sum_k Smf_k W_k(p_k(x)) + B(x) + R(x)
+ *    R(x) = S_pose sum_{i<nq} (q_i - r_i)^2, a reference pose (S_pose = 0: none;
+ *    the tip-space Hessians add its exact 2 S_pose on the q diagonal)
  *    W_k(px,py) = sum_{j: mask_j has bit k} (1 - s_j / (1 + sigma |p - h_j|^2))^2
  *
  * The floor and the wall's side edges, as a smooth exterior penalty on every joint
@@ -82,6 +84,8 @@ typedef struct climb_model {
     int p_qh, p_sm, p_smf, p_sh, p_su, p_sigma, p_vref;
     /* offsets of the boundary penalty's weight S_floor and its bounds floor_y, x_min, x_max */
     int p_floor, p_floor_y, p_wall_xmin, p_wall_xmax;
+    /* offsets of the reference pose's weight S_pose and the pose r (nq) */
+    int p_pose_weight, p_pose;
 
     const char *const *link_names;  /* nlinks */
     const int *link_parent;         /* nlinks, -1 = waist */
