@@ -824,6 +824,36 @@ TEST(ClimbCli, AStartInTheFloorEndsTheRunFloorViolated) {
     EXPECT_LT(std::stod(lifted[0].at("floor_depth_m")), 0.005);
 }
 
+// The plannable column is planned under the run's own rules: the bundled MoonBoard
+// 29901 is unclimbable for patent10_board with feet below the waist (matching or not)
+// and climbable when a foot may step 0.5 m above it (in 12 moves, 11 with matching);
+// runs of one sweep that differ in those rules get a verdict each, and the cache
+// keeps them apart.
+TEST(ClimbCli, PlannableIsPlannedUnderTheRunsOwnRules) {
+    const std::string dir = scratch("plannable_rules");
+    std::ofstream(dir + "/rules.yaml") << "name: rules\nwalls: [" << wall("moonboard_29901")
+                                       << "]\nsolvers: [rti]\nparameters:\n  time_limit: 0.2\n  dt_ctrl: 0.05\n"
+                                          "  match_hands: [false, true]\n  foot_above: [0, 0.5]\n";
+    const std::string env = "CLIMB_PLAN_CACHE=" + quote(dir + "/cache") + " ";
+    const std::string cmd = env + quote(kClimb) + " sweep " + quote(dir + "/rules.yaml") + " --out " + quote(dir + "/out") +
+                            " -j 2 >/dev/null 2>&1 </dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const auto rows = rows_of(dir + "/out/runs.csv");
+    ASSERT_EQ(rows.size(), 4u);
+    for (const auto& row : rows) {
+        const bool high_feet = row.at("foot_above") == "0.5";
+        EXPECT_EQ(row.at("plannable"), high_feet ? "true" : "false") << row.at("match_hands") << " " << row.at("foot_above");
+        if (high_feet) {
+            EXPECT_EQ(row.at("planned_moves"), row.at("match_hands") == "true" ? "11" : "12");
+        } else {
+            EXPECT_EQ(row.at("planned_moves"), "");
+        }
+    }
+    std::size_t files = 0;
+    for (const auto& e : fs::directory_iterator(dir + "/cache")) files += e.path().extension() == ".plan";
+    EXPECT_EQ(files, 4u) << "one plan per rule set";
+}
+
 // CLIMB_PLAN_CACHE keeps a wall's plan across processes: the second run reads the file
 // the first wrote (here doctored, to show that it is read and not planned again); a file
 // that does not read is planned again and rewritten.
