@@ -80,6 +80,7 @@ public:
 
         hessian_ = ocp.hessian;
         delta_last_ = 0.0;
+        trial_gradients_ = false;
         // sqp's own switch to the exact Hessian (the OCP asked for the tip-space one).
         const bool switches = options_.sqp.exact_hessian_kkt > 0 && ocp.hessian == Hessian::TipSpace;
         for (int it = 0;; ++it) {
@@ -91,7 +92,7 @@ public:
             // decides needs only gradients: the Hessians are computed when it goes on.
             const bool gradients_first = it > 0 && options_.sqp.on_demand_kkt > 0 &&
                                          ocp.integrator == Integrator::Discrete && hessian_ == Hessian::TipSpace;
-            double cost = gradients_first ? linearise_gradients() : linearise(ocp);
+            double cost = !gradients_first ? linearise(ocp) : trial_gradients_ ? accepted_gradients() : linearise_gradients();
             st.cost = cost;
             st.kkt = kkt_residual();
             if (!std::isfinite(cost) || !std::isfinite(st.kkt)) {
@@ -145,6 +146,7 @@ private:
     DiscreteIntegrator integrator_;
     std::unique_ptr<CvodesIntegrator> cvodes_;  // made on first use of Integrator::Cvodes
     std::vector<StageResult> stage_, trial_;
+    bool trial_gradients_ = false;  // trial_ holds the accepted iterate's gradients (gradients_next)
     std::vector<double> X_, U_, Xt_, Ut_;  // iterate and line-search trial, row per stage
     typename QP::template Array<VecX> lambda_;
     std::vector<double> gN_, HN_;
@@ -225,6 +227,27 @@ private:
 
     double linearise(const Ocp& ocp) { return objective(ocp, X_, U_, true, stage_); }
 
+    // Whether the iteration after a step starts from gradients only (on_demand_kkt:
+    // the residual that decides needs no Hessians), so that the line search's trial
+    // may compute them at once: the accepted trial is then that linearisation.
+    bool gradients_next(const Ocp& ocp) const {
+        return options_.sqp.on_demand_kkt > 0 && options_.sqp.final_linearisation &&
+               ocp.integrator == Integrator::Discrete && hessian_ == Hessian::TipSpace;
+    }
+
+    // The accepted trial's stage results (maps, sensitivities, cost gradients: what
+    // linearise_gradients computes at the same iterate, with the same functions) as
+    // the linearisation; the terminal gradient at it.
+    double accepted_gradients() {
+        stage_.swap(trial_);
+        trial_gradients_ = false;
+        double J = 0.0;
+        for (int k = 0; k < N_; ++k) J += stage_[k].cost;
+        double phi;
+        terminal_cost(data_, x(X_, N_), hessian_, true, phi, gN_, HN_);
+        return J + phi;
+    }
+
     // The stage maps, sensitivities and cost gradients at (X_, U_), no Hessians: what
     // the KKT residual reads (discrete integrator only).
     double linearise_gradients() {
@@ -235,6 +258,19 @@ private:
         }
         double phi;
         terminal_cost(data_, x(X_, N_), hessian_, true, phi, gN_, HN_);
+        return J + phi;
+    }
+
+    // J at a trial iterate with each stage's gradient too (stage_gradient; the
+    // terminal cost's value only), into trial_.
+    double trial_objective(std::vector<double>& X, std::vector<double>& U) {
+        double J = 0.0;
+        for (int k = 0; k < N_; ++k) {
+            integrator_.stage_gradient(data_, x(X, k), u(U, k), trial_[k]);
+            J += trial_[k].cost;
+        }
+        double phi;
+        terminal_cost(data_, x(X, N_), hessian_, false, phi, gN_, HN_);
         return J + phi;
     }
 
@@ -389,12 +425,14 @@ private:
         const double dmerit = merit_derivative(mu_);
         const double merit0 = cost + mu_ * defect_norm1(X_, stage_);
         double alpha = 1.0;
+        const bool gradients = gradients_next(ocp);
+        trial_gradients_ = false;
         for (int cut = 0; cut <= options_.sqp.max_line_search_cuts; ++cut, alpha *= 0.5) {
             for (int k = 0; k <= N_; ++k)
                 for (int i = 0; i < NX; ++i) Xt_[k * NX + i] = X_[k * NX + i] + alpha * P.dx[k][i];
             for (int k = 0; k < N_; ++k)
                 for (int i = 0; i < NU; ++i) Ut_[k * NU + i] = U_[k * NU + i] + alpha * P.du[k][i];
-            const double trial_cost = objective(ocp, Xt_, Ut_, false, trial_);
+            const double trial_cost = gradients ? trial_objective(Xt_, Ut_) : objective(ocp, Xt_, Ut_, false, trial_);
             const double merit = trial_cost + mu_ * defect_norm1(Xt_, trial_);
             // Armijo, with room for rounding: near the optimum the predicted decrease is
             // below what the cost (hundreds) can resolve, and a step must still be taken.
@@ -404,6 +442,7 @@ private:
                 U_.swap(Ut_);
                 for (int k = 0; k <= N_; ++k) lambda_[k] += alpha * (P.lambda[k] - lambda_[k]);
                 accepted_cost_ = trial_cost;
+                trial_gradients_ = gradients;
                 return true;
             }
             ++st.line_search_cuts;
