@@ -60,8 +60,8 @@ RunRecord run_climb(const RunSpec& spec, PlanCache* plans) {
         o.climb.bounds = {0.0, -edge, edge};
         // (Not again where this run's plan cell, under the same rules, found none.)
         if (o.climb.release == "planned" && (rec.plan.verdict.empty() || rec.plan.verdict == "climbable")) {
-            // The planner's fewest-move sequence under this run's rules (a yardstick:
-            // how far the motion alone gets when the holds are chosen for it).
+            // The planner's fewest-move sequence under this run's rules, its poses and
+            // its start pose: the NMPC's targets.
             const climb::solver::planner::PlanResult plan =
                 climb::solver::planner::plan(*m, solver_wall(wall), plan_options(wall, *m, {}, o.climb));
             o.climb.planned_moves = planned_moves(plan, wall);

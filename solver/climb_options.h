@@ -123,9 +123,10 @@ struct ClimbOptions {
     // offers only its best-scored candidates, and a limb whose move gains (a lower
     // score than its own hold's) is let go before one whose move does not.
     bool lookahead = false;
-    // release = "planned" (a yardstick of the motion, not the product's controller):
-    // the arbitration's machinery, but the limb that lets go and the hold it goes
-    // to are the reachability planner's next move (limb, hold index), in order.
+    // release = "planned" (the MoonBoard sweep's controller; the bundled walls climb
+    // by the arbitration's own choice): the arbitration's machinery, but the limb that
+    // lets go and the hold it goes to are the reachability planner's next move (limb,
+    // hold index), in order.
     // With each move the planner's poses (nq each, may be empty): `before`, the
     // pose the move starts from (the stance before it with the waist raised as far
     // as its four holds allow), and `reach`, the pose its IK ended the move in. With
