@@ -118,11 +118,12 @@ void print_summary(const RunRecord& r) {
     else
         std::printf("floor and edges kept: %.1f mm out at worst (plans: %.1f mm)\n", 1e3 * r.result.floor_depth,
                     1e3 * r.result.predicted_floor_depth);
-    // The reachability planner's verdict on the wall and robot (climb plan prints the moves).
+    // The reachability planner's verdict on the wall and robot under this run's rules
+    // (climb plan --set with the same rules prints the moves).
     if (r.plan.verdict == "climbable")
-        std::printf("planner: climbable in %d moves (climb plan shows them)\n", r.plan.moves);
+        std::printf("planner: climbable in %d moves under this run's rules (climb plan shows them)\n", r.plan.moves);
     else if (!r.plan.verdict.empty())
-        std::printf("planner: %s\n", r.plan.verdict == "unclimbable" ? "unclimbable by the arbitration's rules"
+        std::printf("planner: %s\n", r.plan.verdict == "unclimbable" ? "unclimbable under this run's rules"
                                                                        : "search limit, no verdict");
     std::printf("solve time: median %.3f ms, p95 %.3f ms, max %.3f ms (real-time factor %.1f); %d updates, %d failed%s%s\n",
                 t.median, t.p95, t.max, t.realtime_factor, r.result.updates, r.result.solver_failures,

@@ -248,31 +248,22 @@ private:
         return J + phi;
     }
 
-    // The stage maps, sensitivities and cost gradients at (X_, U_), no Hessians: what
-    // the KKT residual reads (discrete integrator only).
-    double linearise_gradients() {
+    // The stage maps, sensitivities and cost gradients at (X, U) into `stages`, no
+    // Hessians (discrete integrator only), and J: what the KKT residual reads (at the
+    // iterate, with the terminal gradient: linearise_gradients), or a line-search trial
+    // that may become it (the terminal cost's value only: accepted_gradients adds it).
+    double gradients_at(std::vector<double>& X, std::vector<double>& U, std::vector<StageResult>& stages,
+                        bool terminal_gradient) {
         double J = 0.0;
         for (int k = 0; k < N_; ++k) {
-            integrator_.stage_gradient(data_, x(X_, k), u(U_, k), stage_[k]);
-            J += stage_[k].cost;
+            integrator_.stage_gradient(data_, x(X, k), u(U, k), stages[k]);
+            J += stages[k].cost;
         }
         double phi;
-        terminal_cost(data_, x(X_, N_), hessian_, true, phi, gN_, HN_);
+        terminal_cost(data_, x(X, N_), hessian_, terminal_gradient, phi, gN_, HN_);
         return J + phi;
     }
-
-    // J at a trial iterate with each stage's gradient too (stage_gradient; the
-    // terminal cost's value only), into trial_.
-    double trial_objective(std::vector<double>& X, std::vector<double>& U) {
-        double J = 0.0;
-        for (int k = 0; k < N_; ++k) {
-            integrator_.stage_gradient(data_, x(X, k), u(U, k), trial_[k]);
-            J += trial_[k].cost;
-        }
-        double phi;
-        terminal_cost(data_, x(X, N_), hessian_, false, phi, gN_, HN_);
-        return J + phi;
-    }
+    double linearise_gradients() { return gradients_at(X_, U_, stage_, true); }
 
     double defect_norm1(const std::vector<double>& X, const std::vector<StageResult>& st) const {
         double c = 0.0;
@@ -432,7 +423,7 @@ private:
                 for (int i = 0; i < NX; ++i) Xt_[k * NX + i] = X_[k * NX + i] + alpha * P.dx[k][i];
             for (int k = 0; k < N_; ++k)
                 for (int i = 0; i < NU; ++i) Ut_[k * NU + i] = U_[k * NU + i] + alpha * P.du[k][i];
-            const double trial_cost = gradients ? trial_objective(Xt_, Ut_) : objective(ocp, Xt_, Ut_, false, trial_);
+            const double trial_cost = gradients ? gradients_at(Xt_, Ut_, trial_, false) : objective(ocp, Xt_, Ut_, false, trial_);
             const double merit = trial_cost + mu_ * defect_norm1(Xt_, trial_);
             // Armijo, with room for rounding: near the optimum the predicted decrease is
             // below what the cost (hundreds) can resolve, and a step must still be taken.

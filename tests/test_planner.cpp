@@ -242,27 +242,46 @@ TEST(Planner, AFootAboveTheWaistOpensAProblemThatNeedsIt) {
     EXPECT_GT(r.moves, 0);
 }
 
+namespace {
+
+// A MoonBoard route set up for release = planned under the MoonBoard sweep's rules
+// (matching, a foot up to foot_above above the waist, the guide well, 4 s in flight):
+// its plan, which must be climbable, and the options with the planner's moves and poses.
+struct PlannedRoute {
+    climb::walls::Wall wall;
+    std::vector<WallHold> holds;
+    PlanResult plan;
+    climb::solver::ClimbOptions o;
+};
+
+PlannedRoute planned_route(const std::string& id, const climb_model& m, double foot_above, double time_limit) {
+    PlannedRoute r{moonboard(id), {}, {}, {}};
+    r.o.match_hands = true;
+    r.o.foot_above = foot_above;
+    r.o.guide_step = 0.15;
+    r.o.regrasp_timeout = 4.0;
+    r.o.release = "planned";
+    r.o.time_limit = time_limit;
+    r.holds = climb::cli::solver_wall(r.wall);
+    r.plan = climb::solver::planner::plan(m, r.holds, climb::cli::plan_options(r.wall, m, {}, r.o));
+    r.o.planned_moves = climb::cli::planned_moves(r.plan, r.wall);
+    r.o.start_holds = climb::cli::wall_start_holds(r.wall, m);
+    r.o.finish_holds = climb::cli::wall_finish_holds(r.wall);
+    return r;
+}
+
+}  // namespace
+
 // release = planned: the closed loop takes the planner's holds in the planner's order
 // (and its poses, pose_weight's default). On MoonBoard 185773 (6C+, 9 moves under
 // matching and a foot up to 0.3 m above the waist) the NMPC carries the plan out to
 // the finish, hold by hold, with the guide well drawing each limb across the 0.4-0.8 m gaps.
 TEST(Planner, PlannedReleaseClimbsTheRouteItsPlanGives) {
-    const climb::walls::Wall wall = moonboard("185773");
     const climb_model& m = *climb_model_find("patent10_board");
-    climb::solver::ClimbOptions o;
-    o.match_hands = true;
-    o.foot_above = 0.3;
-    o.guide_step = 0.15;
-    o.regrasp_timeout = 4.0;
-    o.release = "planned";
-    o.time_limit = 30.0;
-    const std::vector<WallHold> holds = climb::cli::solver_wall(wall);
-    const PlanResult plan = climb::solver::planner::plan(m, holds, climb::cli::plan_options(wall, m, {}, o));
+    const PlannedRoute route = planned_route("185773", m, 0.3, 30.0);
+    const PlanResult& plan = route.plan;
     ASSERT_EQ(plan.verdict, Verdict::Climbable);
-    o.planned_moves = climb::cli::planned_moves(plan, wall);
-    o.start_holds = climb::cli::wall_start_holds(wall, m);
-    o.finish_holds = climb::cli::wall_finish_holds(wall);
-    const climb::solver::ClimbResult r = climb::solver::climb(m, holds, o);
+    const climb::solver::ClimbResult r = climb::solver::climb(m, route.holds, route.o);
     EXPECT_TRUE(r.metrics.climbed) << r.status << ", best height " << r.metrics.best_height;
     EXPECT_GE(r.metrics.support_min, 2);
     EXPECT_EQ(r.metrics.downward_regrasps, 0);
@@ -287,34 +306,23 @@ TEST(Planner, PlannedReleaseClimbsTheRouteItsPlanGives) {
 // to and stops short of a hold the plan reaches from higher; pulled towards the
 // planner's pose of each move it climbs the route to the finish hold, hold by hold.
 TEST(Planner, PlannersPosesCarryARouteItsHoldsAloneDoNot) {
-    const climb::walls::Wall wall = moonboard("104439");
     const climb_model& m = *climb_model_find("patent10_board");
-    climb::solver::ClimbOptions o;
-    o.match_hands = true;
-    o.foot_above = 0.5;
-    o.guide_step = 0.15;
-    o.regrasp_timeout = 4.0;
-    o.release = "planned";
-    o.time_limit = 40.0;
-    const std::vector<WallHold> holds = climb::cli::solver_wall(wall);
-    const PlanResult plan = climb::solver::planner::plan(m, holds, climb::cli::plan_options(wall, m, {}, o));
-    ASSERT_EQ(plan.verdict, Verdict::Climbable);
-    o.planned_moves = climb::cli::planned_moves(plan, wall);
-    ASSERT_EQ(o.planned_moves.size(), plan.sequence.size());
+    PlannedRoute route = planned_route("104439", m, 0.5, 40.0);
+    ASSERT_EQ(route.plan.verdict, Verdict::Climbable);
+    climb::solver::ClimbOptions& o = route.o;
+    ASSERT_EQ(o.planned_moves.size(), route.plan.sequence.size());
     for (const auto& mv : o.planned_moves) {
         ASSERT_EQ(mv.before.size(), static_cast<std::size_t>(m.nq));
         ASSERT_EQ(mv.reach.size(), static_cast<std::size_t>(m.nq));
     }
-    o.start_holds = climb::cli::wall_start_holds(wall, m);
-    o.finish_holds = climb::cli::wall_finish_holds(wall);
-    o.start_pose = plan.start_pose;
+    o.start_pose = route.plan.start_pose;
 
     o.pose_weight = 0.0;
-    const climb::solver::ClimbResult holds_only = climb::solver::climb(m, holds, o);
+    const climb::solver::ClimbResult holds_only = climb::solver::climb(m, route.holds, o);
     EXPECT_FALSE(holds_only.metrics.climbed) << "best height " << holds_only.metrics.best_height;
 
     o.pose_weight = 0.5;
-    const climb::solver::ClimbResult posed = climb::solver::climb(m, holds, o);
+    const climb::solver::ClimbResult posed = climb::solver::climb(m, route.holds, o);
     EXPECT_TRUE(posed.metrics.climbed) << posed.status << ", best height " << posed.metrics.best_height;
     EXPECT_EQ(posed.start_off_holds, 0);
     EXPECT_GE(posed.metrics.support_min, 2);
