@@ -4,6 +4,7 @@ add_library(climb_solver STATIC
   riccati.cpp
   integrator_discrete.cpp
   integrator_cvodes.cpp
+  cvodes_flow.cpp
   plant.cpp
   registry.cpp
   fault_optimizer.cpp

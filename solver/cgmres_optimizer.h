@@ -647,7 +647,7 @@ private:
                 continue;
             }
             if (cvodes) {
-                if (!cvodes_) cvodes_ = std::make_unique<CvodesIntegrator>(m_);
+                if (!cvodes_) cvodes_ = make_prediction_cvodes(m_);
                 cvodes_->stage(data, xk, u, Hessian::TipSpace, stage_);
                 std::copy(stage_.x_next.begin(), stage_.x_next.end(), xn);
                 J += stage_.cost;

@@ -42,6 +42,9 @@
 // nz quadrature sensitivities, times the number of steps that the tolerances demand.
 #include "solver/integrator_cvodes.h"
 
+#include "solver/cvodes_flow.h"
+#include "solver/integrator_discrete.h"
+
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -278,14 +281,24 @@ int CvodesIntegrator::Impl::quad_sens_rhs(int, realtype, N_Vector y, N_Vector* y
     return 0;
 }
 
-CvodesIntegrator::CvodesIntegrator(const climb_model& m, double rtol, double atol)
-    : impl_(std::make_unique<Impl>(m, rtol, atol)) {}
+CvodesIntegrator::CvodesIntegrator(const climb_model& m, double rtol, double atol, Mode mode) {
+    if (mode == Mode::Nodes) {
+        flow_ = std::make_unique<CvodesFlow>(m, rtol, atol);
+        nodes_ = std::make_unique<DiscreteIntegrator>(m, flow_.get());
+    }
+    impl_ = std::make_unique<Impl>(m, rtol, atol);  // (Nodes: for model() and its checks only)
+}
 
 CvodesIntegrator::~CvodesIntegrator() = default;
+
+std::unique_ptr<CvodesIntegrator> make_prediction_cvodes(const climb_model& m) {
+    return std::make_unique<CvodesIntegrator>(m, kPredictionRtol, kPredictionAtol, CvodesIntegrator::Mode::Nodes);
+}
 
 const climb_model& CvodesIntegrator::model() const { return impl_->m; }
 
 long CvodesIntegrator::last_num_steps() const {
+    if (flow_) return flow_->steps();
     long n = 0;
     CVodeGetNumSteps(impl_->mem, &n);
     return n;
@@ -329,6 +342,10 @@ void CvodesIntegrator::stage(const StageData& d, const double* x, const double* 
         static_cast<int>(out.hess.size()) != nz * nz || static_cast<int>(out.A.size()) != nx * nx ||
         static_cast<int>(out.B.size()) != nx * nu)
         throw std::invalid_argument("CvodesIntegrator::stage: StageResult not sized (call resize(model))");
+    if (nodes_) {
+        nodes_->stage(d, x, u, kind, true, out);
+        return;
+    }
 
     for (int i = 0; i < nu; ++i) s.u[i] = u[i];
     s.p = d.p;

@@ -34,13 +34,21 @@
 #include <string>
 
 #include "climbmpc/model.h"
+#include "solver/integrator_discrete.h"
 #include "solver/stage.h"
 
 namespace climb::solver {
 
 class CvodesIntegrator {
  public:
-  explicit CvodesIntegrator(const climb_model& m, double rtol = 1e-10, double atol = 1e-12);
+  // Integrals: the three integrals above under CVODES's error control (the check of
+  // the quadrature rules). Nodes (the optimisers' `cvodes` prediction): CVODES
+  // integrates the state and its sensitivities only (solver/cvodes_flow.h), and the
+  // cost, gradient and Hessian are StageData::quadrature's rule at the nodes CVODES
+  // reaches, as the `discrete` integrator computes them from the generated step.
+  enum class Mode { Integrals, Nodes };
+  explicit CvodesIntegrator(const climb_model& m, double rtol = 1e-10, double atol = 1e-12,
+                            Mode mode = Mode::Integrals);
   ~CvodesIntegrator();
   CvodesIntegrator(const CvodesIntegrator&) = delete;
   CvodesIntegrator& operator=(const CvodesIntegrator&) = delete;
@@ -49,6 +57,9 @@ class CvodesIntegrator {
   void stage(const StageData& d, const double* x, const double* u, Hessian kind, StageResult& out);
 
   const climb_model& model() const;
+  // Mode::Nodes: the quadrature rule over CVODES's flow, as a DiscreteIntegrator (for
+  // an optimiser's value-only and gradient-only stages); nullptr in Mode::Integrals.
+  DiscreteIntegrator* nodes() const { return nodes_.get(); }
   // CVODES steps taken by the last stage() call (for benchmarks and diagnostics).
   long last_num_steps() const;
   // CVODES counters of the last stage() call, one line (for diagnostics; allocates).
@@ -58,6 +69,15 @@ class CvodesIntegrator {
 
  private:
   std::unique_ptr<Impl> impl_;
+  std::unique_ptr<class CvodesFlow> flow_;    // Mode::Nodes
+  std::unique_ptr<DiscreteIntegrator> nodes_;  // Mode::Nodes: the rule over flow_
 };
+
+// The optimisers' `cvodes` prediction: Mode::Nodes at the tolerances chosen for it
+// from the measured curve (README "Prediction by CVODES"): on patent10_lag's stage
+// (0.05 s) rtol 1e-4 puts the state within 1.4e-5 of the exact flow, 12x closer than
+// the generated RK4 step, in 21 BDF steps; 1e-8 within 1.7e-8 in 62, 2.9x the time.
+constexpr double kPredictionRtol = 1e-4, kPredictionAtol = 1e-6;
+std::unique_ptr<CvodesIntegrator> make_prediction_cvodes(const climb_model& m);
 
 }  // namespace climb::solver

@@ -12,8 +12,9 @@ using CMatMap = Eigen::Map<const Eigen::MatrixXd>;
 using VecMap = Eigen::Map<Eigen::VectorXd>;
 }  // namespace
 
-DiscreteIntegrator::DiscreteIntegrator(const climb_model& m)
+DiscreteIntegrator::DiscreteIntegrator(const climb_model& m, StageFlow* flow)
     : m_(m),
+      flow_(flow),
       x_(m.nx),
       A_(m.nx * m.nx),
       B_(m.nx * m.nu),
@@ -61,12 +62,12 @@ void DiscreteIntegrator::stage_gradient(const StageData& d, const double* x, con
     double tau[3], weight[3];
     const int nodes = quadrature_nodes(d.quadrature, d.h, tau, weight);
     const bool kinematic = m_.dynamics == CLIMB_DYNAMICS_KINEMATIC && nu == nx;
-    m_.step_sens(x, u, d.h, out.x_next.data(), out.A.data(), out.B.data());
+    if (flow_) flow_->begin(x, u, d.h);
     out.cost = 0.0;
     std::fill(out.grad.begin(), out.grad.end(), 0.0);
     for (int i = 0; i < nodes; ++i) {
         const double t = tau[i], w = weight[i];
-        m_.step_sens(x, u, t, x_.data(), A_.data(), B_.data());
+        node(x, u, t, x_.data(), A_.data(), B_.data());
         double l;
         m_.stage_cost_grad(x_.data(), u, d.p, d.holds, d.n_holds, &l, g_.data());
         out.cost += w * l;
@@ -89,6 +90,7 @@ void DiscreteIntegrator::stage_gradient(const StageData& d, const double* x, con
             out.grad[nx + c] += w * s;
         }
     }
+    node(x, u, d.h, out.x_next.data(), out.A.data(), out.B.data());  // after the nodes: a flow's times increase
 }
 
 void DiscreteIntegrator::stage(const StageData& d, const double* x, const double* u, Hessian kind,
@@ -113,18 +115,19 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
         S.setZero();
         S.bottomRightCorner(nu, nu).setIdentity();
     }
-    if (derivatives && !end_is_a_node) m_.step_sens(x, u, d.h, out.x_next.data(), out.A.data(), out.B.data());
+    if (flow_) flow_->begin(x, u, d.h);
     for (int i = 0; i < nodes; ++i) {
         const bool last = i == nodes - 1 && end_is_a_node;
         if (!derivatives) {
             if (tau[i] == 0.0) std::copy(x, x + nx, x_.begin());
+            else if (flow_) flow_->at(tau[i], x_.data(), A_.data(), B_.data());
             else m_.step(x, u, tau[i], x_.data());
             double l;
             m_.stage_cost(x_.data(), u, d.p, d.holds, d.n_holds, &l);
             out.cost += weight[i] * l;
             continue;
         }
-        m_.step_sens(x, u, tau[i], x_.data(), A_.data(), B_.data());
+        node(x, u, tau[i], x_.data(), A_.data(), B_.data());
         double l;
         if (kind == Hessian::TipSpace)
             m_.stage_cost_hess_tipspace(x_.data(), u, d.p, d.holds, d.n_holds, &l, g_.data(), H_.data());
@@ -191,7 +194,12 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
             std::copy(B_.begin(), B_.end(), out.B.begin());
         }
     }
-    if (!derivatives) m_.step(x, u, d.h, out.x_next.data());
+    // The end state after the nodes (a flow's times increase), unless the last node was it.
+    if (derivatives && !end_is_a_node) node(x, u, d.h, out.x_next.data(), out.A.data(), out.B.data());
+    if (!derivatives) {
+        if (flow_) flow_->at(d.h, out.x_next.data(), A_.data(), B_.data());
+        else m_.step(x, u, d.h, out.x_next.data());
+    }
 }
 
 void terminal_cost(const StageData& d, const double* x, Hessian kind, bool derivatives, double& phi,

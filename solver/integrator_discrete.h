@@ -12,9 +12,21 @@
 
 namespace climb::solver {
 
+// Where a stage's states and sensitivities at the quadrature's nodes come from: by
+// default the generated fixed-step scheme (m.step_sens from x0 over each node's
+// time); a flow instead (CVODES, solver/cvodes_flow.h). begin() once per stage, then
+// at() for increasing times in [0, h]: x(t) (nx), A = dx(t)/dx0 and B = dx(t)/du
+// (column-major).
+class StageFlow {
+public:
+    virtual ~StageFlow() = default;
+    virtual void begin(const double* x0, const double* u, double h) = 0;
+    virtual void at(double t, double* x, double* A, double* B) = 0;
+};
+
 class DiscreteIntegrator {
 public:
-    explicit DiscreteIntegrator(const climb_model& m);
+    explicit DiscreteIntegrator(const climb_model& m, StageFlow* flow = nullptr);
 
     // With `derivatives` false only out.x_next and out.cost are filled (line searches).
     void stage(const StageData& d, const double* x, const double* u, Hessian kind, bool derivatives,
@@ -26,8 +38,14 @@ public:
 
 private:
     const climb_model& m_;
+    StageFlow* flow_ = nullptr;
     // Scratch for one node, sized once.
     std::vector<double> x_, A_, B_, g_, H_, S_, HS_;
+    // The state and sensitivities at time t of the stage begun at (x, u).
+    void node(const double* x, const double* u, double t, double* xt, double* A, double* B) {
+        if (flow_) flow_->at(t, xt, A, B);
+        else m_.step_sens(x, u, t, xt, A, B);
+    }
 };
 
 // Phi at x, with its gradient (nx) and Hessian (nx x nx) when `derivatives`.

@@ -371,7 +371,7 @@ private:
                 if (ocp->integrator == Integrator::Discrete) {
                     integrator_.stage(data_, xk, uk, Hessian::Exact, derivatives, stage_[k]);
                 } else {
-                    if (!cvodes_) cvodes_ = std::make_unique<CvodesIntegrator>(m_);
+                    if (!cvodes_) cvodes_ = make_prediction_cvodes(m_);
                     cvodes_->stage(data_, xk, uk, Hessian::Exact, stage_[k]);  // always with derivatives
                 }
                 J += stage_[k].cost;

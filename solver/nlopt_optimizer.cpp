@@ -43,7 +43,7 @@ double SingleShooting::evaluate(const Ocp& ocp, const double* x0, const double* 
         if (ocp.integrator == Integrator::Discrete) {
             integrator_.stage(d, xk, uk, kind, derivatives, s);
         } else {
-            if (!cvodes_) cvodes_ = std::make_unique<CvodesIntegrator>(m_);
+            if (!cvodes_) cvodes_ = make_prediction_cvodes(m_);
             cvodes_->stage(d, xk, uk, kind, s);
         }
         J += s.cost;

@@ -81,6 +81,7 @@ public:
         hessian_ = ocp.hessian;
         delta_last_ = 0.0;
         trial_gradients_ = false;
+        rule_ = rule_of(ocp);
         // sqp's own switch to the exact Hessian (the OCP asked for the tip-space one).
         const bool switches = options_.sqp.exact_hessian_kkt > 0 && ocp.hessian == Hessian::TipSpace;
         for (int it = 0;; ++it) {
@@ -90,8 +91,7 @@ public:
                 hessian_ = Hessian::Exact;
             // After a step, where RTI most often stops (on_demand_kkt), the residual that
             // decides needs only gradients: the Hessians are computed when it goes on.
-            const bool gradients_first = it > 0 && options_.sqp.on_demand_kkt > 0 &&
-                                         ocp.integrator == Integrator::Discrete && hessian_ == Hessian::TipSpace;
+            const bool gradients_first = it > 0 && options_.sqp.on_demand_kkt > 0 && rule_ && hessian_ == Hessian::TipSpace;
             double cost = !gradients_first ? linearise(ocp) : trial_gradients_ ? accepted_gradients() : linearise_gradients();
             st.cost = cost;
             st.kkt = kkt_residual();
@@ -147,6 +147,7 @@ private:
     std::unique_ptr<CvodesIntegrator> cvodes_;  // made on first use of Integrator::Cvodes
     std::vector<StageResult> stage_, trial_;
     bool trial_gradients_ = false;  // trial_ holds the accepted iterate's gradients (gradients_next)
+    DiscreteIntegrator* rule_ = nullptr;  // this solve's rule_of(ocp)
     std::vector<double> X_, U_, Xt_, Ut_;  // iterate and line-search trial, row per stage
     typename QP::template Array<VecX> lambda_;
     std::vector<double> gN_, HN_;
@@ -192,12 +193,22 @@ private:
     }
 
     void integrate(const Ocp& ocp, const double* xk, const double* uk, bool derivatives, StageResult& out) {
-        if (ocp.integrator == Integrator::Discrete) {
-            integrator_.stage(data_, xk, uk, hessian_, derivatives, out);
+        if (rule_) {
+            rule_->stage(data_, xk, uk, hessian_, derivatives, out);
             return;
         }
-        if (!cvodes_) cvodes_ = std::make_unique<CvodesIntegrator>(m_);
-        cvodes_->stage(data_, xk, uk, hessian_, out);  // always with derivatives
+        cvodes(ocp)->stage(data_, xk, uk, hessian_, out);  // always with derivatives
+    }
+
+    CvodesIntegrator* cvodes(const Ocp&) {
+        if (!cvodes_) cvodes_ = make_prediction_cvodes(m_);
+        return cvodes_.get();
+    }
+
+    // The quadrature rule over the prediction's flow: the generated step's, or CVODES's
+    // (its Mode::Nodes); nullptr for CVODES's integrals.
+    DiscreteIntegrator* rule_of(const Ocp& ocp) {
+        return ocp.integrator == Integrator::Discrete ? &integrator_ : cvodes(ocp)->nodes();
     }
 
     // J at the trajectories (X, U), every stage's result into `stages`; with
@@ -230,9 +241,9 @@ private:
     // Whether the iteration after a step starts from gradients only (on_demand_kkt:
     // the residual that decides needs no Hessians), so that the line search's trial
     // may compute them at once: the accepted trial is then that linearisation.
-    bool gradients_next(const Ocp& ocp) const {
-        return options_.sqp.on_demand_kkt > 0 && options_.sqp.final_linearisation &&
-               ocp.integrator == Integrator::Discrete && hessian_ == Hessian::TipSpace;
+    bool gradients_next() const {
+        return options_.sqp.on_demand_kkt > 0 && options_.sqp.final_linearisation && rule_ &&
+               hessian_ == Hessian::TipSpace;
     }
 
     // The accepted trial's stage results (maps, sensitivities, cost gradients: what
@@ -256,7 +267,7 @@ private:
                         bool terminal_gradient) {
         double J = 0.0;
         for (int k = 0; k < N_; ++k) {
-            integrator_.stage_gradient(data_, x(X, k), u(U, k), stages[k]);
+            rule_->stage_gradient(data_, x(X, k), u(U, k), stages[k]);
             J += stages[k].cost;
         }
         double phi;
@@ -416,7 +427,7 @@ private:
         const double dmerit = merit_derivative(mu_);
         const double merit0 = cost + mu_ * defect_norm1(X_, stage_);
         double alpha = 1.0;
-        const bool gradients = gradients_next(ocp);
+        const bool gradients = gradients_next();
         trial_gradients_ = false;
         for (int cut = 0; cut <= options_.sqp.max_line_search_cuts; ++cut, alpha *= 0.5) {
             for (int k = 0; k <= N_; ++k)

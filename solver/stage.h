@@ -26,7 +26,7 @@ struct StageData {
     const double* holds = nullptr;  // n_holds * CLIMB_HOLD_STRIDE
     int n_holds = 0;
     double h = 0.0;                 // stage length (s)
-    Quadrature quadrature = Quadrature::Simpson;  // the discrete integrator's (CVODES integrates the cost itself)
+    Quadrature quadrature = Quadrature::Simpson;  // the cost integral's rule (discrete, and cvodes at its flow's nodes)
 };
 
 enum class Hessian { TipSpace, Exact };

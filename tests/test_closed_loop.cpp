@@ -96,6 +96,31 @@ INSTANTIATE_TEST_SUITE_P(ReferenceWalls, HoldByHold,
                              return std::get<0>(info.param) + "_seed" + std::to_string(std::get<1>(info.param));
                          });
 
+// The `cvodes` prediction (Mode::Nodes: CVODES's flow, the rule at its nodes) climbs
+// both reference walls hold by hold at dt_ctrl 0.01, the reference scenario's rate; on
+// patent10 (xdot = u) the flow is the generated exact step, so the climb is the
+// discrete prediction's, update for update.
+TEST(ClosedLoop, CvodesPredictionClimbsBothReferenceWallsHoldByHold) {
+    const climb_model* m = climb_model_find("patent10");
+    ASSERT_NE(m, nullptr);
+    for (const std::string wall_name : {"grid", "random60"}) {
+        const std::vector<WallHold> wall = wall_name == "grid" ? grid_wall() : random60_wall();
+        ClimbOptions o;
+        o.integrator = climb::solver::Integrator::Cvodes;
+        const ClimbResult r = climb::solver::climb(*m, wall, o);
+        const ClimbMetrics& mt = r.metrics;
+        EXPECT_EQ(r.solver_failures, 0) << wall_name;
+        EXPECT_TRUE(mt.climbed) << wall_name << ": best height " << mt.best_height;
+        EXPECT_GE(mt.share_support_ge3, 0.85) << wall_name;
+        EXPECT_GE(mt.support_min, 2) << wall_name;
+        EXPECT_EQ(mt.downward_regrasps, 0) << wall_name;
+        o.integrator = climb::solver::Integrator::Discrete;
+        const ClimbResult discrete = climb::solver::climb(*m, wall, o);
+        EXPECT_EQ(r.updates, discrete.updates) << wall_name;
+        EXPECT_EQ(mt.climb_time, discrete.metrics.climb_time) << wall_name;
+    }
+}
+
 // Model mismatch: a plant whose actuators lag the commands by 50 ms (which the
 // controller does not model) is still climbed hold by hold.
 TEST(ClosedLoop, LaggingPlantStillClimbsHoldByHold) {

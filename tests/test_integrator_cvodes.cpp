@@ -3,6 +3,7 @@
 // patent10_lag) and high-accuracy composite Simpson quadratures along that flow; the
 // gradient and the exact Hessian also against central differences of the integrator itself.
 #include "solver/integrator_cvodes.h"
+#include "solver/integrator_discrete.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -321,6 +322,64 @@ TEST(CvodesIntegrator, TimingPerStage) {
                 std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / reps;
             std::printf("[ cvodes   ] %-13s h=0.05 %-8s %8.1f us/stage, %ld steps\n", name,
                         kind == Hessian::TipSpace ? "tipspace" : "exact", us, steps / reps);
+        }
+    }
+}
+
+// The optimisers' prediction (make_prediction_cvodes, Mode::Nodes): the state map and
+// sensitivities are CVODES's flow, within its tolerance of the exact flow (patent10_lag,
+// rtol 1e-4: measured 1.4e-5 at the nominal pose, the generated RK4 step 1.8e-4), and
+// the exact step itself where f does not depend on x (patent10, quad8); the cost,
+// gradient and Hessian are the stage's quadrature rule at the flow's nodes, which on
+// the kinematic robots is the discrete integrator's result to the last digit.
+TEST(CvodesPrediction, FlowIsTheExactFlowWithinTheTolerance) {
+    for (const char* name : kRobots) {
+        const climb_model& m = robot(name);
+        const bool exact = m.dynamics == CLIMB_DYNAMICS_KINEMATIC;
+        auto integ = climb::solver::make_prediction_cvodes(m);
+        for (int k = 0; k < kSamples; ++k) {
+            Problem pr = draw(m, 40 + k, kH[k]);
+            pr.d.quadrature = climb::solver::Quadrature::Simpson;  // an interior node, then the end
+            StageResult out;
+            out.resize(m);
+            integ->stage(pr.d, pr.s.x.data(), pr.s.u.data(), Hessian::TipSpace, out);
+            VectorXd x;
+            MatrixXd Sx;
+            exact_flow(m, pr.s.x.data(), pr.s.u.data(), pr.d.h, x, Sx);
+            const double tol = exact ? 1e-12 : 2e-4;
+            EXPECT_LT(rel(as_matrix(out.x_next, m.nx, 1), x), tol) << name << " sample " << k;
+            EXPECT_LT(rel(as_matrix(out.A, m.nx, m.nx), Sx.leftCols(m.nx)), tol) << name << " sample " << k;
+            EXPECT_LT(rel(as_matrix(out.B, m.nx, m.nu), Sx.rightCols(m.nu)), tol) << name << " sample " << k;
+        }
+    }
+}
+
+TEST(CvodesPrediction, CostGradientAndHessianAreTheRuleAtTheFlowsNodes) {
+    for (const char* name : kRobots) {
+        const climb_model& m = robot(name);
+        const bool exact = m.dynamics == CLIMB_DYNAMICS_KINEMATIC;
+        auto integ = climb::solver::make_prediction_cvodes(m);
+        climb::solver::DiscreteIntegrator discrete(m);
+        for (auto rule : {climb::solver::Quadrature::Rectangle, climb::solver::Quadrature::Simpson}) {
+            Problem pr = draw(m, 60, 0.05);
+            pr.d.quadrature = rule;
+            StageResult a, b;
+            a.resize(m);
+            b.resize(m);
+            integ->stage(pr.d, pr.s.x.data(), pr.s.u.data(), Hessian::TipSpace, a);
+            discrete.stage(pr.d, pr.s.x.data(), pr.s.u.data(), Hessian::TipSpace, true, b);
+            if (exact) {  // the same functions on the same nodes
+                EXPECT_EQ(a.cost, b.cost) << name;
+                EXPECT_EQ(a.grad, b.grad) << name;
+                EXPECT_EQ(a.hess, b.hess) << name;
+                EXPECT_EQ(a.x_next, b.x_next) << name;
+                continue;
+            }
+            // Only the nodes' states differ: CVODES's against the RK4 step's (1.8e-4).
+            EXPECT_LT(rel(a.cost, b.cost, 1.0), 1e-3) << name;
+            EXPECT_LT(rel(as_matrix(a.grad, m.nx + m.nu, 1), as_matrix(b.grad, m.nx + m.nu, 1)), 1e-2) << name;
+            EXPECT_LT(rel(as_matrix(a.hess, m.nx + m.nu, m.nx + m.nu), as_matrix(b.hess, m.nx + m.nu, m.nx + m.nu)), 1e-2)
+                << name;
         }
     }
 }

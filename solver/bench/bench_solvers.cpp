@@ -196,10 +196,17 @@ int main(int argc, char** argv) {
         run(*m, s);
         if (name == "nlopt") run(*m, {name, Integrator::Discrete, default_options(name).warm_start, 20, 70, whole, "lbfgs"});
     }
+    // CVODES prediction: whole climbs for the fast optimisers where the flow needs no
+    // integration (xdot = u: the generated exact step, solver/cvodes_flow.h); where
+    // CVODES integrates (patent10_lag: 0.1-0.3 s per update) and for the slow ones, a
+    // short stretch.
+    const bool exact_flow = m->dynamics == CLIMB_DYNAMICS_KINEMATIC && m->x_qh < 0;
     for (const std::string& name : optimizer_names())
-        if (wanted("cvodes") && picked(name))
+        if (wanted("cvodes") && picked(name)) {
+            const bool fast = exact_flow && (name == "rti" || name == "sqp" || name == "cgmres");
             run(*m, {name, Integrator::Cvodes, default_options(name).warm_start, 20, 70,
-                 quick ? 0.02 : (name == "rti" ? 0.3 : 0.1)});
+                     quick ? 0.02 : fast ? whole : (name == "rti" ? 0.3 : 0.1)});
+        }
 
     if (wanted("acados")) {
         std::printf("\nthe acados anchor's workload (../shared/anchors/acados: patent rule, Sm = Smf = 1, 20 s, warm start keep)\n");
