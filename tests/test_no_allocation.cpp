@@ -13,6 +13,7 @@
 
 #include "climbmpc/model.h"
 #include "solver/closed_loop.h"
+#include "solver/integrator_cvodes.h"
 #include "solver/optimizer.h"
 #include "solver/plant.h"
 
@@ -123,6 +124,39 @@ TEST_P(NoAllocationInUpdates, UpdatesAlongAClimbDoNotAllocate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Optimizers, NoAllocationInUpdates, ::testing::Values("rti", "sqp"));
+
+// The cvodes prediction's stage (CVODES integrating patent10_lag's flow, then the rule
+// at its nodes) allocates nothing after its first: one CVODES memory, re-initialised.
+TEST(NoAllocation, CvodesPredictionStagesDoNotAllocate) {
+    const climb_model* m = climb_model_find("patent10_lag");
+    ASSERT_NE(m, nullptr);
+    auto cvodes = climb::solver::make_prediction_cvodes(*m);
+    std::vector<double> p(m->np, 0.0), holds;
+    for (int k = 0; k < m->ntips; ++k) p[m->p_sm + k] = p[m->p_smf + k] = 3.0;
+    for (int k = 0; k <= m->ntips; ++k) p[m->p_qh + k] = 0.5, p[m->p_sh + k] = 10.0;
+    for (int i = 0; i < m->nu; ++i) p[m->p_su + i] = 1.0;
+    p[m->p_sigma] = 100.0;
+    for (int j = 0; j < 6; ++j) holds.insert(holds.end(), {0.2 * j - 0.5, 0.3 * j, 0.8, 15.0});
+    climb::solver::StageData d;
+    d.model = m;
+    d.p = p.data();
+    d.holds = holds.data();
+    d.n_holds = 6;
+    d.h = 0.05;
+    d.quadrature = climb::solver::Quadrature::Simpson;
+    std::vector<double> x(m->x_nominal, m->x_nominal + m->nx), u(m->nu, 0.2);
+    climb::solver::StageResult out;
+    out.resize(*m);
+    cvodes->stage(d, x.data(), u.data(), climb::solver::Hessian::TipSpace, out);  // first use
+    const long n = allocations_in([&] {
+        for (int r = 0; r < 5; ++r) {
+            u[r] = -0.3;
+            cvodes->stage(d, x.data(), u.data(), climb::solver::Hessian::TipSpace, out);
+        }
+    });
+    EXPECT_EQ(n, 0);
+    EXPECT_GT(cvodes->last_num_steps(), 1) << "CVODES integrated";
+}
 
 TEST(NoAllocation, PlantStepsDoNotAllocate) {
     const climb_model* m = climb_model_find("patent10");
