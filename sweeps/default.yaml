@@ -20,3 +20,6 @@ sweeps:
     solvers: rti
     parameters: {start_perturbation: 0.001}
     seeds: [1, 2, 3]
+  - walls: [../walls/grid.yaml, ../walls/random60.yaml]
+    solvers: rti
+    integrators: [cvodes]      # SUNDIALS prediction (README "Prediction integrators")
