@@ -26,7 +26,7 @@ run_suite release "" -DCMAKE_BUILD_TYPE=Release
 asan_skip='ClimbCli\.SameSweepGivesTheSameCsvWithOneOrTwoJobs|ClimbCli\.ResumeAfterAKilledSweep|IpoptClimbing\.ClosedLoop'
 asan_skip+='|Report\.ReducedDefaultSweep|Compare\.(DegradedCopy|SolveTimeRegression|RunsOnOneSide|MatchesByColumns|CommandLine|WithoutSolveTimes|LostSupport|FloorViolated)'
 asan_skip+='|CgmresClimbing\.ClimbsTheGridWall|NloptClosedLoop|Planner\.GridWallIsClimbable'
-asan_skip+='|ClimbCli\.DisturbedRunsGiveTheSameCsvWithOneOrTwoJobs'
+asan_skip+='|ClimbCli\.DisturbedRunsGiveTheSameCsvWithOneOrTwoJobs|ClosedLoop\.LagAwareController'
 # -g1 (line tables: enough for the sanitizers' stack traces) instead of -g: full
 # debug info of the Eigen-heavy test files made one of them compile 2.7x slower and
 # use 1.5x the memory (test_sqp.cpp, 446 s against 167 s on this loaded machine).

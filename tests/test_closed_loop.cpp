@@ -121,6 +121,26 @@ TEST(ClosedLoop, CvodesPredictionClimbsBothReferenceWallsHoldByHold) {
     }
 }
 
+// The lag in the model: patent10_lag (vdot = (u - v)/tau, the generated RK4 step)
+// controls its own lagging plant and climbs both reference walls hold by hold at the
+// reference scenario's dt_ctrl 0.01 (README "Robots are data": what it buys, measured).
+TEST(ClosedLoop, LagAwareControllerClimbsBothReferenceWallsHoldByHold) {
+    const climb_model* m = climb_model_find("patent10_lag");
+    ASSERT_NE(m, nullptr);
+    ASSERT_EQ(m->dynamics, CLIMB_DYNAMICS_ACTUATOR_LAG);
+    for (const std::string wall_name : {"grid", "random60"}) {
+        const std::vector<WallHold> wall = wall_name == "grid" ? grid_wall() : random60_wall();
+        ClimbOptions o;
+        const ClimbResult r = climb::solver::climb(*m, wall, o);
+        const ClimbMetrics& mt = r.metrics;
+        EXPECT_EQ(r.solver_failures, 0) << wall_name;
+        EXPECT_TRUE(mt.climbed) << wall_name << ": best height " << mt.best_height;
+        EXPECT_GE(mt.share_support_ge3, 0.85) << wall_name;
+        EXPECT_GE(mt.support_min, 2) << wall_name;
+        EXPECT_EQ(mt.downward_regrasps, 0) << wall_name;
+    }
+}
+
 // Model mismatch: a plant whose actuators lag the commands by 50 ms (which the
 // controller does not model) is still climbed hold by hold.
 TEST(ClosedLoop, LaggingPlantStillClimbsHoldByHold) {
