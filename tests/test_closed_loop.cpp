@@ -96,6 +96,17 @@ INSTANTIATE_TEST_SUITE_P(ReferenceWalls, HoldByHold,
                              return std::get<0>(info.param) + "_seed" + std::to_string(std::get<1>(info.param));
                          });
 
+// A climb that reaches its goal hold by hold: no solver failure, three limbs holding
+// >= 85% of the time, never fewer than two, no downward regrasp.
+static void expect_hold_by_hold(const ClimbResult& r, const std::string& what) {
+    const ClimbMetrics& mt = r.metrics;
+    EXPECT_EQ(r.solver_failures, 0) << what;
+    EXPECT_TRUE(mt.climbed) << what << ": best height " << mt.best_height;
+    EXPECT_GE(mt.share_support_ge3, 0.85) << what;
+    EXPECT_GE(mt.support_min, 2) << what;
+    EXPECT_EQ(mt.downward_regrasps, 0) << what;
+}
+
 // The `cvodes` prediction (Mode::Nodes: CVODES's flow, the rule at its nodes) climbs
 // both reference walls hold by hold at dt_ctrl 0.01, the reference scenario's rate; on
 // patent10 (xdot = u) the flow is the generated exact step, so the climb is the
@@ -108,16 +119,11 @@ TEST(ClosedLoop, CvodesPredictionClimbsBothReferenceWallsHoldByHold) {
         ClimbOptions o;
         o.integrator = climb::solver::Integrator::Cvodes;
         const ClimbResult r = climb::solver::climb(*m, wall, o);
-        const ClimbMetrics& mt = r.metrics;
-        EXPECT_EQ(r.solver_failures, 0) << wall_name;
-        EXPECT_TRUE(mt.climbed) << wall_name << ": best height " << mt.best_height;
-        EXPECT_GE(mt.share_support_ge3, 0.85) << wall_name;
-        EXPECT_GE(mt.support_min, 2) << wall_name;
-        EXPECT_EQ(mt.downward_regrasps, 0) << wall_name;
+        expect_hold_by_hold(r, wall_name);
         o.integrator = climb::solver::Integrator::Discrete;
         const ClimbResult discrete = climb::solver::climb(*m, wall, o);
         EXPECT_EQ(r.updates, discrete.updates) << wall_name;
-        EXPECT_EQ(mt.climb_time, discrete.metrics.climb_time) << wall_name;
+        EXPECT_EQ(r.metrics.climb_time, discrete.metrics.climb_time) << wall_name;
     }
 }
 
@@ -132,12 +138,7 @@ TEST(ClosedLoop, LagAwareControllerClimbsBothReferenceWallsHoldByHold) {
         const std::vector<WallHold> wall = wall_name == "grid" ? grid_wall() : random60_wall();
         ClimbOptions o;
         const ClimbResult r = climb::solver::climb(*m, wall, o);
-        const ClimbMetrics& mt = r.metrics;
-        EXPECT_EQ(r.solver_failures, 0) << wall_name;
-        EXPECT_TRUE(mt.climbed) << wall_name << ": best height " << mt.best_height;
-        EXPECT_GE(mt.share_support_ge3, 0.85) << wall_name;
-        EXPECT_GE(mt.support_min, 2) << wall_name;
-        EXPECT_EQ(mt.downward_regrasps, 0) << wall_name;
+        expect_hold_by_hold(r, wall_name);
     }
 }
 
