@@ -156,3 +156,22 @@ TEST(ArbitratedRelease, LookaheadOffersOnlyTheHoldsNearestTheGoal) {
 }
 
 }  // namespace
+
+// release = planned follows the plan's moves; without any (the planner found no plan:
+// an unclimbable wall) it is the arbitration, choosing holds itself, rather than a
+// robot standing on its start holds for the whole time limit. With a plan, the first
+// update lets the plan's first limb go, towards its hold alone (and writes the pose).
+TEST(PlannedRelease, WithoutAPlanItIsTheArbitration) {
+    RuleAtStart s(0.0);
+    ASSERT_NE(s.m, nullptr);
+    EXPECT_STREQ(make_release_rule("planned", *s.m, s.wall, s.o)->name(), "arbitrated");
+    s.o.planned_moves.push_back({2, 8, {}, {}});  // right foot to hold 8
+    const auto rule = make_release_rule("planned", *s.m, s.wall, s.o);
+    EXPECT_STREQ(rule->name(), "planned");
+    rule->start({0.0, s.x.data(), s.tips.data(), s.qh.data()}, s.ocp);
+    EXPECT_EQ(rule->flying(), 2);
+    for (int j = 0; j < static_cast<int>(s.wall.size()); ++j) {
+        const unsigned mask = static_cast<unsigned>(s.ocp.holds[j * CLIMB_HOLD_STRIDE + 3]);
+        EXPECT_EQ((mask >> 2) & 1u, j == 8 ? 1u : 0u) << "hold " << j;
+    }
+}
