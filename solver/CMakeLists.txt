@@ -5,6 +5,7 @@ add_library(climb_solver STATIC
   integrator_discrete.cpp
   integrator_cvodes.cpp
   cvodes_flow.cpp
+  cvodes_dynamics.cpp
   plant.cpp
   registry.cpp
   fault_optimizer.cpp

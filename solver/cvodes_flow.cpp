@@ -1,5 +1,7 @@
 #include "solver/cvodes_flow.h"
 
+#include "solver/cvodes_dynamics.h"
+
 #include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -12,16 +14,14 @@
 
 namespace climb::solver {
 
-struct CvodesFlow::Impl {
-    const climb_model& m;
-    int nx, nu, nz;
+struct CvodesFlow::Impl : CvodesDynamics {
     SUNContext ctx = nullptr;
     void* mem = nullptr;
     N_Vector y = nullptr;
     N_Vector* yS = nullptr;
     SUNMatrix J = nullptr;
     SUNLinearSolver LS = nullptr;
-    std::vector<double> x0, u, xdot, fx, fu;
+    std::vector<double> x0;
     double t = 0.0;  // where the integration stands
     // f does not depend on x (xdot = u, no predicted Qh): the flow x0 + t u is what
     // the generated step computes exactly, and there is nothing to integrate.
@@ -34,42 +34,12 @@ struct CvodesFlow::Impl {
         if (flag < 0) throw std::runtime_error(std::string("CvodesFlow(") + m.name + "): " + what + " failed with flag " +
                                                std::to_string(flag));
     }
-
-    static int rhs(realtype, N_Vector y, N_Vector ydot, void* ud) {
-        auto* s = static_cast<Impl*>(ud);
-        s->m.dyn(N_VGetArrayPointer(y), s->u.data(), N_VGetArrayPointer(ydot));
-        return 0;
-    }
-    static int jac(realtype, N_Vector y, N_Vector, SUNMatrix Jm, void* ud, N_Vector, N_Vector, N_Vector) {
-        auto* s = static_cast<Impl*>(ud);
-        s->m.dyn_jac(N_VGetArrayPointer(y), s->u.data(), s->xdot.data(), SUNDenseMatrix_Data(Jm), s->fu.data());
-        return 0;
-    }
-    // s_j' = f_x s_j + f_u e_j (j >= nx: the input directions).
-    static int sens_rhs(int, realtype, N_Vector y, N_Vector, N_Vector* yS, N_Vector* ySdot, void* ud, N_Vector,
-                        N_Vector) {
-        auto* s = static_cast<Impl*>(ud);
-        const int nx = s->nx;
-        s->m.dyn_jac(N_VGetArrayPointer(y), s->u.data(), s->xdot.data(), s->fx.data(), s->fu.data());
-        for (int j = 0; j < s->nz; ++j) {
-            const double* sj = N_VGetArrayPointer(yS[j]);
-            double* dj = N_VGetArrayPointer(ySdot[j]);
-            for (int r = 0; r < nx; ++r) dj[r] = j >= nx ? s->fu[static_cast<std::size_t>(nx) * (j - nx) + r] : 0.0;
-            for (int k = 0; k < nx; ++k) {
-                if (sj[k] == 0.0) continue;
-                const double* fxk = s->fx.data() + static_cast<std::size_t>(nx) * k;
-                for (int r = 0; r < nx; ++r) dj[r] += fxk[r] * sj[k];
-            }
-        }
-        return 0;
-    }
 };
 
-CvodesFlow::Impl::Impl(const climb_model& model, double rtol, double atol)
-    : m(model), nx(model.nx), nu(model.nu), nz(model.nx + model.nu), x0(model.nx), u(model.nu), xdot(model.nx),
-      fx(static_cast<std::size_t>(model.nx) * model.nx), fu(static_cast<std::size_t>(model.nx) * model.nu) {
+CvodesFlow::Impl::Impl(const climb_model& model, double rtol, double atol) : CvodesDynamics(model), x0(model.nx) {
     if (!(rtol > 0) || !(atol > 0)) throw std::invalid_argument("CvodesFlow: tolerances must be positive");
     exact = model.dynamics == CLIMB_DYNAMICS_KINEMATIC && model.x_qh < 0 && model.nu == model.nx;
+    if (exact) return;  // no CVODES memory: nothing to integrate
     try {
         check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
         y = N_VNew_Serial(nx, ctx);
@@ -81,16 +51,16 @@ CvodesFlow::Impl::Impl(const climb_model& model, double rtol, double atol)
         for (int j = 0; j < nz; ++j) N_VConst(0.0, yS[j]);
         mem = CVodeCreate(CV_BDF, ctx);
         if (!mem) throw std::runtime_error("CvodesFlow: CVodeCreate failed");
-        check(CVodeInit(mem, &Impl::rhs, 0.0, y), "CVodeInit");
-        check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+        check(CVodeInit(mem, &CvodesDynamics::rhs, 0.0, y), "CVodeInit");
+        check(CVodeSetUserData(mem, static_cast<CvodesDynamics*>(this)), "CVodeSetUserData");
         check(CVodeSStolerances(mem, rtol, atol), "CVodeSStolerances");
         check(CVodeSetMaxNumSteps(mem, 100000), "CVodeSetMaxNumSteps");
         J = SUNDenseMatrix(nx, nx, ctx);
         LS = SUNLinSol_Dense(y, J, ctx);
         if (!J || !LS) throw std::runtime_error("CvodesFlow: dense matrix / linear solver creation failed");
         check(CVodeSetLinearSolver(mem, LS, J), "CVodeSetLinearSolver");
-        check(CVodeSetJacFn(mem, &Impl::jac), "CVodeSetJacFn");
-        check(CVodeSensInit(mem, nz, CV_STAGGERED, &Impl::sens_rhs, yS), "CVodeSensInit");
+        check(CVodeSetJacFn(mem, &CvodesDynamics::jac), "CVodeSetJacFn");
+        check(CVodeSensInit(mem, nz, CV_STAGGERED, &CvodesDynamics::sens_rhs, yS), "CVodeSensInit");
         check(CVodeSensEEtolerances(mem), "CVodeSensEEtolerances");
         check(CVodeSetSensErrCon(mem, SUNTRUE), "CVodeSetSensErrCon");
     } catch (...) {

@@ -42,6 +42,7 @@
 // nz quadrature sensitivities, times the number of steps that the tolerances demand.
 #include "solver/integrator_cvodes.h"
 
+#include "solver/cvodes_dynamics.h"
 #include "solver/cvodes_flow.h"
 #include "solver/integrator_discrete.h"
 
@@ -57,9 +58,8 @@
 
 namespace climb::solver {
 
-struct CvodesIntegrator::Impl {
-    const climb_model& m;
-    int nx, nu, nz, nd, nq;  // nd = D = nz / 2; nq: quadrature length 2 + D
+struct CvodesIntegrator::Impl : CvodesDynamics {
+    int nd, nq;  // nd = D = nz / 2; nq: quadrature length 2 + D
 
     SUNContext ctx = nullptr;
     void* mem = nullptr;
@@ -70,15 +70,14 @@ struct CvodesIntegrator::Impl {
     SUNMatrix J = nullptr;
     SUNLinearSolver LS = nullptr;
 
-    // Per-stage data read by the callbacks.
-    std::vector<double> u;
+    // Per-stage data read by the callbacks (and CvodesDynamics::u).
     const double* p = nullptr;
     const double* holds = nullptr;
     int n_holds = 0;
     Hessian kind = Hessian::TipSpace;
 
     // Scratch (all sized here, reused).
-    std::vector<double> xdot, fx, fu, g, H, Sx, HS;
+    std::vector<double> g, H, Sx, HS;
 
     Impl(const climb_model& model, double rtol, double atol);
     ~Impl();
@@ -89,23 +88,14 @@ struct CvodesIntegrator::Impl {
     }
     void free_all();
 
-    static int rhs(realtype t, N_Vector y, N_Vector ydot, void* ud);
-    static int jac(realtype t, N_Vector y, N_Vector fy, SUNMatrix Jm, void* ud, N_Vector, N_Vector, N_Vector);
-    static int sens_rhs(int Ns, realtype t, N_Vector y, N_Vector ydot, N_Vector* yS, N_Vector* ySdot, void* ud,
-                        N_Vector, N_Vector);
     static int quad_rhs(realtype t, N_Vector y, N_Vector yQdot, void* ud);
     static int quad_sens_rhs(int Ns, realtype t, N_Vector y, N_Vector* yS, N_Vector yQdot, N_Vector* yQSdot,
                              void* ud, N_Vector, N_Vector);
 };
 
 CvodesIntegrator::Impl::Impl(const climb_model& model, double rtol, double atol)
-    : m(model), nx(model.nx), nu(model.nu), nz(model.nx + model.nu), nd((model.nx + model.nu) / 2),
-      nq(2 + (model.nx + model.nu) / 2) {
+    : CvodesDynamics(model), nd((model.nx + model.nu) / 2), nq(2 + (model.nx + model.nu) / 2) {
     if (!(rtol > 0) || !(atol > 0)) throw std::invalid_argument("CvodesIntegrator: tolerances must be positive");
-    u.assign(nu, 0.0);
-    xdot.assign(nx, 0.0);
-    fx.assign(static_cast<std::size_t>(nx) * nx, 0.0);
-    fu.assign(static_cast<std::size_t>(nx) * nu, 0.0);
     g.assign(nz, 0.0);
     H.assign(static_cast<std::size_t>(nz) * nz, 0.0);
     Sx.assign(static_cast<std::size_t>(nx) * nz, 0.0);
@@ -131,8 +121,8 @@ CvodesIntegrator::Impl::Impl(const climb_model& model, double rtol, double atol)
 
         mem = CVodeCreate(CV_BDF, ctx);
         if (!mem) throw std::runtime_error("CvodesIntegrator: CVodeCreate failed");
-        check(CVodeInit(mem, &Impl::rhs, 0.0, y), "CVodeInit");
-        check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+        check(CVodeInit(mem, &CvodesDynamics::rhs, 0.0, y), "CVodeInit");
+        check(CVodeSetUserData(mem, static_cast<CvodesDynamics*>(this)), "CVodeSetUserData");
         check(CVodeSStolerances(mem, rtol, atol), "CVodeSStolerances");
         check(CVodeSetMaxNumSteps(mem, 200000), "CVodeSetMaxNumSteps");
 
@@ -140,13 +130,13 @@ CvodesIntegrator::Impl::Impl(const climb_model& model, double rtol, double atol)
         LS = SUNLinSol_Dense(y, J, ctx);
         if (!J || !LS) throw std::runtime_error("CvodesIntegrator: dense matrix / linear solver creation failed");
         check(CVodeSetLinearSolver(mem, LS, J), "CVodeSetLinearSolver");
-        check(CVodeSetJacFn(mem, &Impl::jac), "CVodeSetJacFn");
+        check(CVodeSetJacFn(mem, &CvodesDynamics::jac), "CVodeSetJacFn");
 
         check(CVodeQuadInit(mem, &Impl::quad_rhs, yQ), "CVodeQuadInit");
         check(CVodeQuadSStolerances(mem, rtol, atol), "CVodeQuadSStolerances");
         check(CVodeSetQuadErrCon(mem, SUNTRUE), "CVodeSetQuadErrCon");
 
-        check(CVodeSensInit(mem, nz, CV_STAGGERED, &Impl::sens_rhs, yS), "CVodeSensInit");
+        check(CVodeSensInit(mem, nz, CV_STAGGERED, &CvodesDynamics::sens_rhs, yS), "CVodeSensInit");
         check(CVodeSensEEtolerances(mem), "CVodeSensEEtolerances");
         check(CVodeSetSensErrCon(mem, SUNTRUE), "CVodeSetSensErrCon");
 
@@ -178,47 +168,8 @@ void CvodesIntegrator::Impl::free_all() {
 
 CvodesIntegrator::Impl::~Impl() { free_all(); }
 
-int CvodesIntegrator::Impl::rhs(realtype, N_Vector y, N_Vector ydot, void* ud) {
-    auto* s = static_cast<Impl*>(ud);
-    s->m.dyn(N_VGetArrayPointer(y), s->u.data(), N_VGetArrayPointer(ydot));
-    return 0;
-}
-
-int CvodesIntegrator::Impl::jac(realtype, N_Vector y, N_Vector, SUNMatrix Jm, void* ud, N_Vector, N_Vector,
-                                N_Vector) {
-    auto* s = static_cast<Impl*>(ud);
-    // SUNDenseMatrix storage is column-major with leading dimension nx, as is m.dyn_jac's fx.
-    s->m.dyn_jac(N_VGetArrayPointer(y), s->u.data(), s->xdot.data(), SUNDenseMatrix_Data(Jm), s->fu.data());
-    return 0;
-}
-
-int CvodesIntegrator::Impl::sens_rhs(int, realtype, N_Vector y, N_Vector, N_Vector* yS, N_Vector* ySdot, void* ud,
-                                     N_Vector, N_Vector) {
-    auto* s = static_cast<Impl*>(ud);
-    const int nx = s->nx;
-    s->m.dyn_jac(N_VGetArrayPointer(y), s->u.data(), s->xdot.data(), s->fx.data(), s->fu.data());
-    const double* fx = s->fx.data();
-    for (int j = 0; j < s->nz; ++j) {
-        const double* sj = N_VGetArrayPointer(yS[j]);
-        double* dj = N_VGetArrayPointer(ySdot[j]);
-        if (j >= nx) {
-            const double* fuj = s->fu.data() + static_cast<std::size_t>(nx) * (j - nx);
-            for (int r = 0; r < nx; ++r) dj[r] = fuj[r];
-        } else {
-            for (int r = 0; r < nx; ++r) dj[r] = 0.0;
-        }
-        for (int k = 0; k < nx; ++k) {
-            const double sk = sj[k];
-            if (sk == 0.0) continue;
-            const double* fxk = fx + static_cast<std::size_t>(nx) * k;
-            for (int r = 0; r < nx; ++r) dj[r] += fxk[r] * sk;
-        }
-    }
-    return 0;
-}
-
 int CvodesIntegrator::Impl::quad_rhs(realtype, N_Vector y, N_Vector yQdot, void* ud) {
-    auto* s = static_cast<Impl*>(ud);
+    auto* s = static_cast<Impl*>(static_cast<CvodesDynamics*>(ud));
     double* q = N_VGetArrayPointer(yQdot);
     s->m.stage_cost(N_VGetArrayPointer(y), s->u.data(), s->p, s->holds, s->n_holds, &q[0]);
     for (int i = 1; i < s->nq; ++i) q[i] = 0.0;  // placeholders for the Hessian rows
@@ -227,7 +178,7 @@ int CvodesIntegrator::Impl::quad_rhs(realtype, N_Vector y, N_Vector yQdot, void*
 
 int CvodesIntegrator::Impl::quad_sens_rhs(int, realtype, N_Vector y, N_Vector* yS, N_Vector, N_Vector* yQSdot,
                                           void* ud, N_Vector, N_Vector) {
-    auto* s = static_cast<Impl*>(ud);
+    auto* s = static_cast<Impl*>(static_cast<CvodesDynamics*>(ud));
     const int nx = s->nx, nz = s->nz;
     double l = 0.0;
     const double* x = N_VGetArrayPointer(y);
@@ -281,12 +232,13 @@ int CvodesIntegrator::Impl::quad_sens_rhs(int, realtype, N_Vector y, N_Vector* y
     return 0;
 }
 
-CvodesIntegrator::CvodesIntegrator(const climb_model& m, double rtol, double atol, Mode mode) {
+CvodesIntegrator::CvodesIntegrator(const climb_model& m, double rtol, double atol, Mode mode) : m_(m) {
     if (mode == Mode::Nodes) {
         flow_ = std::make_unique<CvodesFlow>(m, rtol, atol);
         nodes_ = std::make_unique<DiscreteIntegrator>(m, flow_.get());
+    } else {
+        impl_ = std::make_unique<Impl>(m, rtol, atol);
     }
-    impl_ = std::make_unique<Impl>(m, rtol, atol);  // (Nodes: for model() and its checks only)
 }
 
 CvodesIntegrator::~CvodesIntegrator() = default;
@@ -295,7 +247,7 @@ std::unique_ptr<CvodesIntegrator> make_prediction_cvodes(const climb_model& m) {
     return std::make_unique<CvodesIntegrator>(m, kPredictionRtol, kPredictionAtol, CvodesIntegrator::Mode::Nodes);
 }
 
-const climb_model& CvodesIntegrator::model() const { return impl_->m; }
+const climb_model& CvodesIntegrator::model() const { return m_; }
 
 long CvodesIntegrator::last_num_steps() const {
     if (flow_) return flow_->steps();
@@ -305,6 +257,7 @@ long CvodesIntegrator::last_num_steps() const {
 }
 
 std::string CvodesIntegrator::last_stats() const {
+    if (!impl_) return "steps " + std::to_string(flow_->steps());  // Mode::Nodes
     void* mem = impl_->mem;
     long nst = 0, nfe = 0, nsetups = 0, netf = 0, nni = 0, ncfn = 0, nfSe = 0, nfeS = 0, nsetupsS = 0, netfS = 0,
          nniS = 0, ncfnS = 0, nfQe = 0, netfQ = 0, nfQSe = 0, netfQS = 0, nje = 0;
@@ -333,8 +286,7 @@ std::string CvodesIntegrator::last_stats() const {
 }
 
 void CvodesIntegrator::stage(const StageData& d, const double* x, const double* u, Hessian kind, StageResult& out) {
-    Impl& s = *impl_;
-    const int nx = s.nx, nu = s.nu, nz = s.nz;
+    const int nx = m_.nx, nu = m_.nu, nz = nx + nu;
     if (!d.model || d.model->nx != nx || d.model->nu != nu)
         throw std::invalid_argument("CvodesIntegrator::stage: StageData.model does not match the integrator's model");
     if (!(d.h > 0)) throw std::invalid_argument("CvodesIntegrator::stage: h must be positive");
@@ -346,6 +298,7 @@ void CvodesIntegrator::stage(const StageData& d, const double* x, const double* 
         nodes_->stage(d, x, u, kind, true, out);
         return;
     }
+    Impl& s = *impl_;
 
     for (int i = 0; i < nu; ++i) s.u[i] = u[i];
     s.p = d.p;

@@ -68,7 +68,8 @@ class CvodesIntegrator {
   struct Impl;
 
  private:
-  std::unique_ptr<Impl> impl_;
+  const climb_model& m_;
+  std::unique_ptr<Impl> impl_;                // Mode::Integrals
   std::unique_ptr<class CvodesFlow> flow_;    // Mode::Nodes
   std::unique_ptr<DiscreteIntegrator> nodes_;  // Mode::Nodes: the rule over flow_
 };

@@ -120,8 +120,7 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
         const bool last = i == nodes - 1 && end_is_a_node;
         if (!derivatives) {
             if (tau[i] == 0.0) std::copy(x, x + nx, x_.begin());
-            else if (flow_) flow_->at(tau[i], x_.data(), A_.data(), B_.data());
-            else m_.step(x, u, tau[i], x_.data());
+            else state_at(x, u, tau[i], x_.data());
             double l;
             m_.stage_cost(x_.data(), u, d.p, d.holds, d.n_holds, &l);
             out.cost += weight[i] * l;
@@ -196,10 +195,7 @@ void DiscreteIntegrator::stage(const StageData& d, const double* x, const double
     }
     // The end state after the nodes (a flow's times increase), unless the last node was it.
     if (derivatives && !end_is_a_node) node(x, u, d.h, out.x_next.data(), out.A.data(), out.B.data());
-    if (!derivatives) {
-        if (flow_) flow_->at(d.h, out.x_next.data(), A_.data(), B_.data());
-        else m_.step(x, u, d.h, out.x_next.data());
-    }
+    if (!derivatives) state_at(x, u, d.h, out.x_next.data());
 }
 
 void terminal_cost(const StageData& d, const double* x, Hessian kind, bool derivatives, double& phi,

@@ -46,6 +46,11 @@ private:
         if (flow_) flow_->at(t, xt, A, B);
         else m_.step_sens(x, u, t, xt, A, B);
     }
+    // The state alone (a flow's sensitivities land in the scratch A_, B_).
+    void state_at(const double* x, const double* u, double t, double* xt) {
+        if (flow_) flow_->at(t, xt, A_.data(), B_.data());
+        else m_.step(x, u, t, xt);
+    }
 };
 
 // Phi at x, with its gradient (nx) and Hessian (nx x nx) when `derivatives`.

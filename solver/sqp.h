@@ -92,7 +92,7 @@ public:
             // After a step, where RTI most often stops (on_demand_kkt), the residual that
             // decides needs only gradients: the Hessians are computed when it goes on.
             const bool gradients_first = it > 0 && options_.sqp.on_demand_kkt > 0 && rule_ && hessian_ == Hessian::TipSpace;
-            double cost = !gradients_first ? linearise(ocp) : trial_gradients_ ? accepted_gradients() : linearise_gradients();
+            double cost = !gradients_first ? linearise() : trial_gradients_ ? accepted_gradients() : linearise_gradients();
             st.cost = cost;
             st.kkt = kkt_residual();
             if (!std::isfinite(cost) || !std::isfinite(st.kkt)) {
@@ -107,14 +107,14 @@ public:
                 st.status = SolveStatus::IterationLimit;
                 break;
             }
-            if (gradients_first) cost = linearise(ocp);
+            if (gradients_first) cost = linearise();
             SolveStatus failure = SolveStatus::Converged;
             bool stepped = step(ocp, cost, st, failure);
             if (!stepped && switches && hessian_ == Hessian::Exact) {
                 // The exact Hessian's step failed even inertia-corrected: this iteration
                 // takes the tip-space step (PSD: a descent direction) from the same iterate.
                 hessian_ = ocp.hessian;
-                linearise(ocp);
+                linearise();
                 stepped = step(ocp, cost, st, failure);
             }
             if (!stepped) {
@@ -192,15 +192,15 @@ private:
         for (int i = 0; i < NX; ++i) xN[i] = std::clamp(xN[i], ocp.x_lower[i], ocp.x_upper[i]);
     }
 
-    void integrate(const Ocp& ocp, const double* xk, const double* uk, bool derivatives, StageResult& out) {
+    void integrate(const double* xk, const double* uk, bool derivatives, StageResult& out) {
         if (rule_) {
             rule_->stage(data_, xk, uk, hessian_, derivatives, out);
             return;
         }
-        cvodes(ocp)->stage(data_, xk, uk, hessian_, out);  // always with derivatives
+        cvodes()->stage(data_, xk, uk, hessian_, out);  // always with derivatives
     }
 
-    CvodesIntegrator* cvodes(const Ocp&) {
+    CvodesIntegrator* cvodes() {
         if (!cvodes_) cvodes_ = make_prediction_cvodes(m_);
         return cvodes_.get();
     }
@@ -208,16 +208,16 @@ private:
     // The quadrature rule over the prediction's flow: the generated step's, or CVODES's
     // (its Mode::Nodes); nullptr for CVODES's integrals.
     DiscreteIntegrator* rule_of(const Ocp& ocp) {
-        return ocp.integrator == Integrator::Discrete ? &integrator_ : cvodes(ocp)->nodes();
+        return ocp.integrator == Integrator::Discrete ? &integrator_ : cvodes()->nodes();
     }
 
     // J at the trajectories (X, U), every stage's result into `stages`; with
     // derivatives, the stage linearisations and the terminal gradient and Hessian too.
-    double objective(const Ocp& ocp, std::vector<double>& X, std::vector<double>& U, bool derivatives,
+    double objective(std::vector<double>& X, std::vector<double>& U, bool derivatives,
                      std::vector<StageResult>& stages) {
         double J = 0.0;
         for (int k = 0; k < N_; ++k) {
-            integrate(ocp, x(X, k), u(U, k), derivatives, stages[k]);
+            integrate(x(X, k), u(U, k), derivatives, stages[k]);
             J += stages[k].cost;
         }
         double phi;
@@ -236,7 +236,7 @@ private:
                (options_.sqp.qp_budget > 0 && st.qp_iterations >= options_.sqp.qp_budget);
     }
 
-    double linearise(const Ocp& ocp) { return objective(ocp, X_, U_, true, stage_); }
+    double linearise() { return objective(X_, U_, true, stage_); }
 
     // Whether the iteration after a step starts from gradients only (on_demand_kkt:
     // the residual that decides needs no Hessians), so that the line search's trial
@@ -260,7 +260,7 @@ private:
     }
 
     // The stage maps, sensitivities and cost gradients at (X, U) into `stages`, no
-    // Hessians (discrete integrator only), and J: what the KKT residual reads (at the
+    // Hessians (by rule_: never for CVODES's integrals), and J: what the KKT residual reads (at the
     // iterate, with the terminal gradient: linearise_gradients), or a line-search trial
     // that may become it (the terminal cost's value only: accepted_gradients adds it).
     double gradients_at(std::vector<double>& X, std::vector<double>& U, std::vector<StageResult>& stages,
@@ -313,7 +313,7 @@ private:
             failure = SolveStatus::QpFailed;
             return false;
         }
-        if (!line_search(ocp, cost, st)) {
+        if (!line_search(cost, st)) {
             failure = SolveStatus::LineSearchFailed;
             return false;
         }
@@ -422,7 +422,7 @@ private:
     }
 
     // Backtracking on the l1 merit; on success the iterate and multipliers move.
-    bool line_search(const Ocp& ocp, double cost, SolveStats& st) {
+    bool line_search(double cost, SolveStats& st) {
         const auto& P = qp_.qp;
         const double dmerit = merit_derivative(mu_);
         const double merit0 = cost + mu_ * defect_norm1(X_, stage_);
@@ -434,7 +434,7 @@ private:
                 for (int i = 0; i < NX; ++i) Xt_[k * NX + i] = X_[k * NX + i] + alpha * P.dx[k][i];
             for (int k = 0; k < N_; ++k)
                 for (int i = 0; i < NU; ++i) Ut_[k * NU + i] = U_[k * NU + i] + alpha * P.du[k][i];
-            const double trial_cost = gradients ? gradients_at(Xt_, Ut_, trial_, false) : objective(ocp, Xt_, Ut_, false, trial_);
+            const double trial_cost = gradients ? gradients_at(Xt_, Ut_, trial_, false) : objective(Xt_, Ut_, false, trial_);
             const double merit = trial_cost + mu_ * defect_norm1(Xt_, trial_);
             // Armijo, with room for rounding: near the optimum the predicted decrease is
             // below what the cost (hundreds) can resolve, and a step must still be taken.
