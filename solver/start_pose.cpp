@@ -118,6 +118,13 @@ std::vector<double> nominal_under(const climb_model& m, const double* targets) {
     return seed;
 }
 
+// One start hold per tip, each on the wall.
+static void check_start_holds(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& holds) {
+    if (static_cast<int>(holds.size()) != m.ntips) throw std::invalid_argument("climb: start_holds needs one hold per limb");
+    for (int h : holds)
+        if (h < 0 || h >= static_cast<int>(wall.size())) throw std::invalid_argument("climb: a start hold is not on the wall");
+}
+
 // Each tip's distance from its start hold.
 static void set_residuals(const climb_model& m, const std::vector<WallHold>& wall, StartPose& s) {
     const int nt = m.ntips;
@@ -151,9 +158,7 @@ StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall
             s.holds.push_back(best);
         }
     }
-    if (static_cast<int>(s.holds.size()) != nt) throw std::invalid_argument("climb: start_holds needs one hold per limb");
-    for (int h : s.holds)
-        if (h < 0 || h >= static_cast<int>(wall.size())) throw std::invalid_argument("climb: a start hold is not on the wall");
+    check_start_holds(m, wall, s.holds);
     s.x = fit_from_seeds(m, wall, s.holds, bounds, lift);
     set_residuals(m, wall, s);
     return s;
@@ -162,9 +167,7 @@ StartPose fit_start_pose(const climb_model& m, const std::vector<WallHold>& wall
 StartPose given_start_pose(const climb_model& m, const std::vector<WallHold>& wall, const std::vector<int>& start_holds,
                            const std::vector<double>& q) {
     if (static_cast<int>(q.size()) != m.nq) throw std::invalid_argument("climb: start_pose needs nq entries");
-    if (static_cast<int>(start_holds.size()) != m.ntips) throw std::invalid_argument("climb: start_holds needs one hold per limb");
-    for (int h : start_holds)
-        if (h < 0 || h >= static_cast<int>(wall.size())) throw std::invalid_argument("climb: a start hold is not on the wall");
+    check_start_holds(m, wall, start_holds);
     StartPose s;
     s.holds = start_holds;
     s.x.assign(m.x_nominal, m.x_nominal + m.nx);
